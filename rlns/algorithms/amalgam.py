@@ -39,6 +39,7 @@ PARAM_STD_TOL = 1e-15
 FITNESS_STD_TOL = 1e-12
 MULTIPLIER_TOL = 1e-10
 AMS_HALVINGS = 12  # the AMS move is halved at most 11 times to stay in the box
+AMS_STEPS = 0.5 ** np.arange(AMS_HALVINGS)  # the move's fractions 1, 1/2, ..., 1/2**11
 
 
 def recommended_size(dim: int) -> int:
@@ -50,8 +51,10 @@ def recommended_size(dim: int) -> int:
 class CoreSearches:
     """Batched state of ``K`` searches; row ``r`` is one search."""
 
-    sel_X: list[np.ndarray]  # selections (first generation: the cluster, any size)
-    sel_f: list[np.ndarray]
+    cluster_X: list[np.ndarray]  # the starting clusters (any size), read by generation 0 only
+    cluster_f: list[np.ndarray]
+    sel_X: np.ndarray | None  # (K, keep, d) selections after generation 0; None before any
+    sel_f: np.ndarray | None  # (K, keep)
     mean: np.ndarray  # (K, d)
     old_mean: np.ndarray
     var: np.ndarray  # (K, d) last estimated variances
@@ -79,8 +82,10 @@ class AMaLGaMUnivariate:
         means = np.array([X.mean(axis=0) for X, _ in clusters])
         K, d = means.shape
         return CoreSearches(
-            sel_X=[X for X, _ in clusters],
-            sel_f=[f for _, f in clusters],
+            cluster_X=[X for X, _ in clusters],
+            cluster_f=[f for _, f in clusters],
+            sel_X=None,
+            sel_f=None,
             mean=means,
             old_mean=means.copy(),
             var=np.zeros((K, d)),
@@ -96,20 +101,20 @@ class AMaLGaMUnivariate:
     def terminated(self, s: CoreSearches, rows: np.ndarray) -> np.ndarray:
         """[AM13] termination of searches ``rows`` (never before their first generation)."""
         out = np.zeros(len(rows), dtype=bool)
-        for n, r in enumerate(rows):
-            if s.generation[r] == 0:
-                continue
-            f = s.sel_f[r]
-            m = np.abs(s.sel_X[r].mean(axis=0)).max()
-            sd = np.sqrt(s.var[r].max())
-            fm = abs(f.mean())
-            rel_f = 0.0 if fm <= 0 else f.std() / fm
-            out[n] = (
-                (m <= 0 and sd < PARAM_STD_TOL)
-                or (m > 0 and sd / m < PARAM_STD_TOL)
-                or (len(f) > 1 and rel_f < FITNESS_STD_TOL)
-                or s.mult[r] < MULTIPLIER_TOL
-            )
+        later = np.flatnonzero(s.generation[rows] > 0)
+        if not len(later):
+            return out
+        r = rows[later]
+        F, k = s.sel_f[r], s.sel_f.shape[1]
+        m = np.abs(s.sel_X[r].sum(axis=1) / k).max(axis=1)
+        sd = np.sqrt(s.var[r].max(axis=1))
+        mean_f = F.sum(axis=1) / k
+        fm = np.abs(mean_f)
+        dev = F - mean_f[:, None]
+        std_f = np.sqrt((dev * dev).sum(axis=1) / k)  # as np.std: deviations from the mean
+        rel_f = np.divide(std_f, fm, out=np.zeros(len(r)), where=fm > 0)
+        spread = np.divide(sd, m, out=sd.copy(), where=m > 0)
+        out[later] = (spread < PARAM_STD_TOL) | ((k > 1) & (rel_f < FITNESS_STD_TOL)) | (s.mult[r] < MULTIPLIER_TOL)
         return out
 
     def sample(self, s: CoreSearches, rows: np.ndarray, size: int, problem: Problem, rng: np.random.Generator) -> np.ndarray:
@@ -117,30 +122,31 @@ class AMaLGaMUnivariate:
 
         Searches past their first generation hold equal-sized selections and are estimated
         as one stacked array; a first generation (a cluster of any size) row by row."""
-        s.old_mean[rows] = s.mean[rows]
-        later = rows[s.generation[rows] > 0]
+        old_mean = s.mean[rows]
+        s.old_mean[rows] = old_mean
+        first_gen = s.generation[rows] == 0
+        later = rows[~first_gen]
         if len(later):
-            S = np.stack([s.sel_X[r] for r in later])
-            mu = np.where((s.mult[later] < 1.0)[:, None], s.best_X[later], S.mean(axis=1))
+            S, k = s.sel_X[later], s.sel_X.shape[1]
+            mu = np.where((s.mult[later] < 1.0)[:, None], s.best_X[later], S.sum(axis=1) / k)
             s.mean[later] = mu
-            s.var[later] = np.full_like(mu, 0.01 * s.edge) if S.shape[1] == 1 else ((S - mu[:, None, :]) ** 2).mean(axis=1)
-        for r in rows[s.generation[rows] == 0]:
-            X = s.sel_X[r]
+            s.var[later] = np.full_like(mu, 0.01 * s.edge) if k == 1 else ((S - mu[:, None, :]) ** 2).sum(axis=1) / k
+        for r in rows[first_gen] if first_gen.any() else ():
+            X = s.cluster_X[r]
             s.mean[r] = s.best_X[r] if s.mult[r] < 1.0 else X.mean(axis=0)
             s.var[r] = np.full(X.shape[1], 0.01 * s.edge) if len(X) == 1 else ((X - s.mean[r]) ** 2).mean(axis=0)
-        scale = np.sqrt(s.mult[rows, None] * s.var[rows])
+        mean, mult = s.mean[rows], s.mult[rows]
+        scale = np.sqrt(mult[:, None] * s.var[rows])
         Z = rng.standard_normal((len(rows), size - 1, problem.dim))
-        new = np.clip(s.mean[rows, None, :] + scale[:, None, :] * Z, problem.lower, problem.upper)
+        new = np.minimum(np.maximum(mean[:, None, :] + scale[:, None, :] * Z, problem.lower), problem.upper)
         n_ams = min(int(0.5 * TAU * size), size - 1)
         if n_ams > 0:
-            shift = (DELTA_AMS * s.mult[rows])[:, None] * (s.mean[rows] - s.old_mean[rows])
+            shift = (DELTA_AMS * mult)[:, None] * (mean - old_mean)
             base = new[:, :n_ams, :]
             # halvings h = 0..11 of the move at once; the first that stays in the box is taken
-            halves = 0.5 ** np.arange(AMS_HALVINGS)
-            trials = base[None] + halves[:, None, None, None] * shift[None, :, None, :]
-            ok = np.all((trials >= problem.lower) & (trials <= problem.upper), axis=3)
-            first = np.argmax(ok, axis=0)
-            moved = np.take_along_axis(trials, first[None, :, :, None], axis=0)[0]
+            trials = base[None] + AMS_STEPS[:, None, None, None] * shift[None, :, None, :]
+            ok = ((trials >= problem.lower) & (trials <= problem.upper)).all(axis=3)
+            moved = base + AMS_STEPS[ok.argmax(axis=0)][:, :, None] * shift[:, None, :]
             new[:, :n_ams, :] = np.where(ok.any(axis=0)[:, :, None], moved, base)
         return new
 
@@ -151,24 +157,25 @@ class AMaLGaMUnivariate:
         X = np.concatenate([s.best_X[rows][:, None, :], new], axis=1)
         f = np.concatenate([s.best_f[rows][:, None], f_new], axis=1)
         order = np.argsort(f, axis=1, kind="stable")
-        X = np.take_along_axis(X, order[:, :, None], axis=1)
-        f = np.take_along_axis(f, order, axis=1)
+        by_row = np.arange(len(rows))[:, None]
+        X, f = X[by_row, order], f[by_row, order]
         old_best = s.best_f[rows]
         improved = f[:, 0] < old_best
         better = f < old_best[:, None]
         count = better.sum(axis=1)
         sd = np.sqrt(s.mult[rows, None] * s.var[rows])
-        with np.errstate(divide="ignore", invalid="ignore"):
-            avg = np.where(better[:, :, None], X, 0.0).sum(axis=1) / count[:, None]
-            z = np.where(sd > 0, (avg - s.mean[rows]) / sd, 0.0)
+        total = np.where(better[:, :, None], X, 0.0).sum(axis=1)
+        avg = np.divide(total, count[:, None], out=np.zeros_like(total), where=count[:, None] > 0)
+        z = np.divide(avg - s.mean[rows], sd, out=np.zeros_like(sd), where=sd > 0)
         sdr = np.where(count > 0, np.abs(z).max(axis=1), 0.0)
         self._multiplier(s, rows, improved, sdr)
         s.best_X[rows], s.best_f[rows] = X[:, 0], f[:, 0]
         s.generation[rows] += 1
-        means = f[:, :keep].mean(axis=1)
-        for n, r in enumerate(rows):
-            s.sel_X[r], s.sel_f[r] = X[n, :keep], f[n, :keep]
-            s.history[r].append(float(means[n]))
+        if s.sel_X is None:
+            s.sel_X, s.sel_f = np.empty((s.size, keep, X.shape[2])), np.empty((s.size, keep))
+        s.sel_X[rows], s.sel_f[rows] = X[:, :keep], f[:, :keep]
+        for r, mean_f in zip(rows.tolist(), (f[:, :keep].sum(axis=1) / keep).tolist()):
+            s.history[r].append(mean_f)
 
     @staticmethod
     def _multiplier(s: CoreSearches, rows: np.ndarray, improved: np.ndarray, sdr: np.ndarray) -> None:

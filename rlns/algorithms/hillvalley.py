@@ -34,6 +34,7 @@ Evaluate = Callable[[np.ndarray], np.ndarray]
 ARCHIVE_TRIALS = 5  # [HV18]: interior points of the archive's duplicate test
 REJECTION = 0.9  # [HV19]: probability that a sample inside an explored cluster is redrawn
 FARTHEST_BLOCK = 64  # points per block of the farthest-point search's running maxima
+FARTHEST_DENSE_POINTS = 1024  # samples of at most this many points update every gap per step (faster there)
 RESOLUTION = 16  # an interior point is worse only beyond 16 ulps of the worse end (rounding noise)
 
 
@@ -259,18 +260,35 @@ def farthest_subset(X: np.ndarray, n: int, rng: np.random.Generator) -> np.ndarr
     """Greedy scattered subset selection: start at the largest value of a random coordinate,
     then repeatedly take the point farthest from those taken. Indices of ``n`` rows.
 
-    A new point can only lower the gaps of points within the current largest gap of it, so
-    each step updates the points a k-d tree ball query returns instead of all of them, and
-    the largest gap is found from per-block maxima (points in the tree's leaf order, so that
-    a ball touches few blocks).
+    Points are visited in a k-d tree's leaf order (neighbours in space are neighbours in
+    index). A small sample updates every point's gap to the taken set per step; a large
+    one only the points a ball query returns (a new point can only lower the gaps of points
+    within the current largest gap of it), finding the largest gap from per-block maxima.
+    Both take the same points (the first of equal gaps in leaf order).
     """
     if n >= len(X):
         return np.arange(len(X))
     first = int(np.argmax(X[:, rng.integers(X.shape[1])]))
-    order = cKDTree(X).indices  # leaf order: neighbours in space are neighbours in index
+    order = cKDTree(X).indices
     Y = X[order]
-    tree = cKDTree(Y)
     nxt = int(np.flatnonzero(order == first)[0])
+    pick = _farthest_dense if len(Y) <= FARTHEST_DENSE_POINTS else _farthest_tree
+    return order[pick(Y, n, nxt)]
+
+
+def _farthest_dense(Y: np.ndarray, n: int, nxt: int) -> np.ndarray:
+    gap = ((Y - Y[nxt]) ** 2).sum(axis=1)
+    chosen = np.empty(n, dtype=int)
+    chosen[0] = nxt
+    for m in range(1, n):
+        nxt = int(gap.argmax())
+        chosen[m] = nxt
+        np.minimum(gap, ((Y - Y[nxt]) ** 2).sum(axis=1), out=gap)
+    return chosen
+
+
+def _farthest_tree(Y: np.ndarray, n: int, nxt: int) -> np.ndarray:
+    tree = cKDTree(Y)
     B = FARTHEST_BLOCK
     gap = np.full(-(-len(Y) // B) * B, -np.inf)
     gap[: len(Y)] = ((Y - Y[nxt]) ** 2).sum(axis=1)
@@ -286,7 +304,7 @@ def farthest_subset(X: np.ndarray, n: int, rng: np.random.Generator) -> np.ndarr
         gap[near] = np.minimum(gap[near], ((Y[near] - Y[nxt]) ** 2).sum(axis=1))
         touched = np.unique(near // B)
         top[touched] = blocks[touched].max(axis=1)
-    return order[chosen]
+    return chosen
 
 
 def scattered_sample(
