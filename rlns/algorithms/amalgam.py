@@ -65,6 +65,7 @@ class CoreSearches:
     generation: np.ndarray  # (K,)
     history: list[list[float]]  # mean selection value after each generation
     edge: float
+    converged: np.ndarray  # (K,) [AM13] termination met by the latest selection
 
     @property
     def size(self) -> int:
@@ -96,26 +97,28 @@ class AMaLGaMUnivariate:
             generation=np.zeros(K, dtype=int),
             history=[[float(f.mean())] for _, f in clusters],
             edge=edge,
+            converged=np.zeros(K, dtype=bool),
         )
 
     def terminated(self, s: CoreSearches, rows: np.ndarray) -> np.ndarray:
-        """[AM13] termination of searches ``rows`` (never before their first generation)."""
-        out = np.zeros(len(rows), dtype=bool)
-        later = np.flatnonzero(s.generation[rows] > 0)
-        if not len(later):
-            return out
-        r = rows[later]
-        F, k = s.sel_f[r], s.sel_f.shape[1]
-        m = np.abs(s.sel_X[r].sum(axis=1) / k).max(axis=1)
-        sd = np.sqrt(s.var[r].max(axis=1))
+        """[AM13] termination of searches ``rows`` (never before their first generation),
+        as :meth:`update` found it for their latest selection."""
+        return s.converged[rows]
+
+    @staticmethod
+    def _converged(S: np.ndarray, F: np.ndarray, var: np.ndarray, mult: np.ndarray) -> np.ndarray:
+        """[AM13] termination of searches with selections ``S`` (m, k, d), values ``F``
+        (m, k), estimated variances ``var`` and multipliers ``mult``."""
+        k = F.shape[1]
+        m = np.abs(S.sum(axis=1) / k).max(axis=1)
+        sd = np.sqrt(var.max(axis=1))
         mean_f = F.sum(axis=1) / k
         fm = np.abs(mean_f)
         dev = F - mean_f[:, None]
         std_f = np.sqrt((dev * dev).sum(axis=1) / k)  # as np.std: deviations from the mean
-        rel_f = np.divide(std_f, fm, out=np.zeros(len(r)), where=fm > 0)
+        rel_f = np.divide(std_f, fm, out=np.zeros(len(F)), where=fm > 0)
         spread = np.divide(sd, m, out=sd.copy(), where=m > 0)
-        out[later] = (spread < PARAM_STD_TOL) | ((k > 1) & (rel_f < FITNESS_STD_TOL)) | (s.mult[r] < MULTIPLIER_TOL)
-        return out
+        return (spread < PARAM_STD_TOL) | ((k > 1) & (rel_f < FITNESS_STD_TOL)) | (mult < MULTIPLIER_TOL)
 
     def sample(self, s: CoreSearches, rows: np.ndarray, size: int, problem: Problem, rng: np.random.Generator) -> np.ndarray:
         """Estimate and sample one generation of searches ``rows``: (len(rows), size - 1, d).
@@ -174,6 +177,7 @@ class AMaLGaMUnivariate:
         if s.sel_X is None:
             s.sel_X, s.sel_f = np.empty((s.size, keep, X.shape[2])), np.empty((s.size, keep))
         s.sel_X[rows], s.sel_f[rows] = X[:, :keep], f[:, :keep]
+        s.converged[rows] = self._converged(X[:, :keep], f[:, :keep], s.var[rows], s.mult[rows])
         for r, mean_f in zip(rows.tolist(), (f[:, :keep].sum(axis=1) / keep).tolist()):
             s.history[r].append(mean_f)
 

@@ -189,24 +189,18 @@ class HillVallEA(Algorithm):
         s, tol, arch = state.searches, self.params.tolerance, state.archive
         cand_X = np.array(state.candidates_X).reshape(-1, s.mean.shape[1])
         cand_f = np.array(state.candidates_f, dtype=float)
-        pairs, which = [], []
-        for n, r in enumerate(rows):
-            fb, xb = s.best_f[r], s.best_X[r]
-            ok_a = arch.f < fb + tol
-            best_a = min(fb, arch.f[ok_a].min()) if ok_a.any() else fb
-            ok_c = cand_f < best_a + tol
-            X = np.vstack([arch.X[ok_a], cand_X[ok_c]])
-            if len(X) == 0:
-                continue
-            j = int(np.argmin(((X - xb) ** 2).sum(axis=1)))
-            pairs.append((X[j], np.concatenate([arch.f[ok_a], cand_f[ok_c]])[j]))
-            which.append(n)
+        fb, xb = s.best_f[rows], s.best_X[rows]
+        ok_a = arch.f[None, :] < fb[:, None] + tol
+        best_a = np.minimum(fb, np.where(ok_a, arch.f[None, :], np.inf).min(axis=1, initial=np.inf))
+        ok = np.hstack([ok_a, cand_f[None, :] < best_a[:, None] + tol])  # (rows, archive + candidates)
+        P, pf = np.vstack([arch.X, cand_X]), np.concatenate([arch.f, cand_f])
         out = np.zeros(len(rows), dtype=bool)
-        if pairs:
-            xa = np.array([p[0] for p in pairs])
-            fa = np.array([p[1] for p in pairs])
+        which = np.flatnonzero(ok.any(axis=1))
+        if len(which):
+            dist = np.where(ok[which], ((P[None, :, :] - xb[which, None, :]) ** 2).sum(axis=2), np.inf)
+            j = dist.argmin(axis=1)  # the nearest of the no-worse archived and candidate optima
             r_ = rows[which]
-            same, _ = hv.hill_valley_test(task.evaluate, xa, fa, s.best_X[r_], s.best_f[r_], np.full(len(r_), hv.ARCHIVE_TRIALS))
+            same, _ = hv.hill_valley_test(task.evaluate, P[j], pf[j], s.best_X[r_], s.best_f[r_], np.full(len(r_), hv.ARCHIVE_TRIALS))
             out[which] = same
         return out
 
