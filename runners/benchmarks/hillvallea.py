@@ -2,7 +2,9 @@
 
 For each function and run (seeds 0..runs-1, the suite's MaxFEs): seconds per run,
 evaluations used per run, microseconds per evaluation and the peak ratio at accuracy 1e-5,
-for the port and for the original, and the ratio of their times per evaluation. Each run
+for the port and for the original, and the ratio of their times per evaluation. Times are
+the process's CPU time of a run on both sides (``time.process_time`` here, ``std::clock`` in
+the driver), so that other work on the machine does not enter them. Each run
 is timed ``repeats`` times on both sides and its fastest time kept (as ``timeit`` does: the
 other times measure the machine's other work); the port makes one untimed run per function
 first, so that one-time costs of a fresh interpreter are not billed to the first seed.
@@ -54,9 +56,9 @@ def port_runs(function: int, runs: int, mode: str, repeats: int = 1) -> list[dic
         times = []
         for _ in range(repeats):
             alg = HillVallEA(stop_at_known_optima=shortcut)
-            start = time.perf_counter()
+            start = time.process_time()
             res = minimize(alg, problem, population=1, seed=seed, max_evaluations=problem.max_evaluations)
-            times.append(time.perf_counter() - start)
+            times.append(time.process_time() - start)
         found = cec2013_count(res.X, res.f, problem, ACCURACY) if len(res.f) else 0
         out.append({"seconds": min(times), "evaluations": res.evaluations, "pr": found / len(problem.global_optima)})
     return out

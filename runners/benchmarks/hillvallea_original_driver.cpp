@@ -12,8 +12,9 @@
 // original stops restarting once its archive holds the problem's known number of optima,
 // recognised by the fitness function's name; "full" renames the function so that shortcut
 // is off and the run spends its budget like the port. One line per run:
-// "seed evaluations seconds archive pr(1e-1) pr(1e-2) pr(1e-3) pr(1e-4) pr(1e-5)".
-#include <chrono>
+// "seed evaluations seconds archive pr(1e-1) pr(1e-2) pr(1e-3) pr(1e-4) pr(1e-5)", seconds being
+// the process's CPU time of the run (std::clock), as the benchmark takes the port's.
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include "HillVallEA/hillvallea.hpp"
@@ -38,9 +39,9 @@ int main(int argc, char **argv)
     fitness->get_param_bounds(lower, upper);
     hillvallea::hillvallea_t opt(fitness, (int)fitness->number_of_parameters, lower, upper,
                                  fitness->maximum_number_of_evaluations, first + run);
-    auto t0 = std::chrono::steady_clock::now();
+    std::clock_t t0 = std::clock();
     opt.run();
-    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    double seconds = double(std::clock() - t0) / CLOCKS_PER_SEC;
     std::vector<std::vector<double>> found, seeds;
     for (auto &e : opt.elitist_archive) found.push_back(e->param);
     CEC2013 reference(problem);
