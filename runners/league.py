@@ -79,16 +79,20 @@ def cell_hashes(algorithms: list[str], extra: list[str]) -> dict[tuple[str, str]
 
 
 def rlns_cells(runs: pd.DataFrame) -> pd.DataFrame:
-    """PR and SR per (algorithm, function, level) from the per-run counts."""
+    """PR and SR per (algorithm, function, level) from the per-run counts, with ``run_se``:
+    the standard error over runs of a run's peak ratio averaged over the five levels (the
+    same on the function's five rows; NaN for a single run)."""
     rows = []
     for (algorithm, problem), g in runs.groupby(["algorithm", "problem"]):
         n_global = int(g["n_global"].iloc[0])
+        per_run = g[FOUND].to_numpy(dtype=float).mean(axis=1) / n_global
+        run_se = float(per_run.std(ddof=1) / np.sqrt(len(per_run))) if len(per_run) > 1 else np.nan
         for label, column in zip(LEVELS, FOUND):
             found = g[column].to_numpy(dtype=float)
             rows.append({
                 "entry": algorithm, "kind": "rlns", "function": int(problem.rsplit("f", 1)[1]), "accuracy": label,
                 "PR": found.sum() / (n_global * len(found)), "SR": float(np.mean(found >= n_global)), "runs": len(found),
-                "evaluations": float(g["evaluations"].mean()), "source": "",
+                "run_se": run_se, "evaluations": float(g["evaluations"].mean()), "source": "",
             })  # fmt: skip
     return pd.DataFrame(rows)
 
@@ -123,10 +127,18 @@ def published_cells(competition: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
 
 
 def ranking(cells: pd.DataFrame, means: pd.DataFrame) -> pd.DataFrame:
-    """Every entry by mean PR over the 100 cells (or its published mean), best first."""
+    """Every entry by mean PR over the 100 cells (or its published mean), best first.
+    ``mean_PR_se`` (rlns entries): the standard error of the mean PR, the functions' run
+    standard errors combined as independent (``sqrt(sum se_f**2) / functions``)."""
     per_cell = cells.groupby(["entry", "kind", "source"], as_index=False).agg(
         mean_PR=("PR", "mean"), cells=("PR", "size"), runs_min=("runs", "min"), runs_max=("runs", "max")
     )
+    if "run_se" in cells:
+        se = cells.dropna(subset=["run_se"]).groupby(["entry", "function"])["run_se"].first()
+        functions = cells.groupby("entry")["function"].nunique()
+        combined = (se**2).groupby("entry").sum() ** 0.5 / functions.reindex(se.index.unique("entry"))
+        complete = se.groupby("entry").size() == functions.reindex(se.index.unique("entry"))
+        per_cell["mean_PR_se"] = per_cell["entry"].map(combined[complete])
     table = pd.concat([per_cell, means.assign(cells=np.nan, runs_min=50, runs_max=50)], ignore_index=True)
     table = table.sort_values("mean_PR", ascending=False, kind="stable").reset_index(drop=True)
     table.insert(0, "rank", table["mean_PR"].rank(ascending=False, method="min").astype(int))
@@ -135,20 +147,29 @@ def ranking(cells: pd.DataFrame, means: pd.DataFrame) -> pd.DataFrame:
 
 def markdown(cells: pd.DataFrame, league: pd.DataFrame, title: str) -> str:
     lines = [f"# {title}", "", "## Ranking by mean peak ratio over the 20 functions x 5 accuracy levels", "",
-             "| rank | entry | kind | mean PR | runs per function | source |", "|---|---|---|---|---|---|"]  # fmt: skip
+             "s.e.: standard error over runs (rlns entries; the published files give means only).", "",
+             "| rank | entry | kind | mean PR | s.e. | runs per function | source |", "|---|---|---|---|---|---|---|"]  # fmt: skip
     for r in league.itertuples():
         kind = "**rlns**" if r.kind == "rlns" else "published"
         runs = f"{r.runs_min}" if r.runs_min == r.runs_max else f"{r.runs_min}-{r.runs_max}"
-        lines.append(f"| {r.rank} | {r.entry} | {kind} | {r.mean_PR:.3f} | {runs} | {r.source or 'this run'} |")
+        se = _se(getattr(r, "mean_PR_se", np.nan))
+        lines.append(f"| {r.rank} | {r.entry} | {kind} | {r.mean_PR:.3f} | {se} | {runs} | {r.source or 'this run'} |")
     ours = cells[cells["kind"] == "rlns"]
     for entry, g in ours.groupby("entry", sort=False):
         runs = sorted(set(g["runs"]))
         lines += ["", f"## {entry}: PR (SR) per function and accuracy level, {'/'.join(map(str, runs))} runs", "",
-                  "| F | " + " | ".join(LEVELS) + " | mean evaluations |", "|---" * (len(LEVELS) + 2) + "|"]  # fmt: skip
+                  "s.e.: standard error over runs of a run's peak ratio averaged over the five levels.", "",
+                  "| F | " + " | ".join(LEVELS) + " | runs | s.e. | mean evaluations |", "|---" * (len(LEVELS) + 4) + "|"]  # fmt: skip
         for k, gk in g.groupby("function"):
             cell = {r.accuracy: f"{r.PR:.3f} ({r.SR:.2f})" for r in gk.itertuples()}
-            lines.append(f"| F{k} | " + " | ".join(cell[label] for label in LEVELS) + f" | {gk['evaluations'].iloc[0]:.0f} |")
+            first = gk.iloc[0]
+            lines.append(f"| F{k} | " + " | ".join(cell[label] for label in LEVELS)
+                         + f" | {first['runs']} | {_se(first['run_se'])} | {first['evaluations']:.0f} |")  # fmt: skip
     return "\n".join(lines) + "\n"
+
+
+def _se(value: float) -> str:
+    return "" if pd.isna(value) else f"{value:.3f}"
 
 
 def main(argv: list[str] | None = None) -> int:

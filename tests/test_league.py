@@ -30,6 +30,19 @@ def test_peak_ratio_and_success_rate_per_cell():
     assert cells.loc["1e-3", "PR"] == 5 / 8 and cells.loc["1e-3", "SR"] == 1 / 4
     assert cells.loc["1e-5", "PR"] == 1 / 8 and cells.loc["1e-5", "SR"] == 0
     assert set(cells["function"]) == {1} and set(cells["runs"]) == {4}
+    per_run = np.array([5 / 10, 5 / 10, 6 / 10, 5 / 10])  # each run's PR averaged over the five levels
+    assert cells["run_se"].tolist() == pytest.approx([per_run.std(ddof=1) / 2] * 5)
+
+
+def test_standard_error_of_the_mean_peak_ratio_combines_the_functions_as_independent():
+    runs = pd.DataFrame(
+        _runs("a", "cec2013_f1", 1, [(1,) * 5, (0,) * 5]) + _runs("a", "cec2013_f2", 1, [(1,) * 5, (1,) * 5, (0,) * 5, (0,) * 5])
+    )
+    table = league.ranking(league.rlns_cells(runs).drop(columns="evaluations"), pd.DataFrame(columns=["entry", "kind", "mean_PR", "source"]))
+    se_f1, se_f2 = np.std([1, 0], ddof=1) / np.sqrt(2), np.std([1, 1, 0, 0], ddof=1) / 2
+    assert table.loc[0, "mean_PR_se"] == pytest.approx(np.hypot(se_f1, se_f2) / 2)
+    one_run = league.rlns_cells(pd.DataFrame(_runs("b", "cec2013_f1", 1, [(1,) * 5])))
+    assert one_run["run_se"].isna().all()
 
 
 def test_ranking_mixes_rlns_and_published_entries_by_mean_peak_ratio():
@@ -95,6 +108,7 @@ def test_markdown_has_the_ranking_and_every_cell_of_each_rlns_algorithm():
                                "SR": 1.0, "runs": 50, "source": "competition/2013/p_PR.dat"}])  # fmt: skip
     table = league.ranking(pd.concat([ours.drop(columns="evaluations"), published]), published.iloc[:0].assign(mean_PR=[]))
     text = league.markdown(pd.concat([ours, published]), table, "t")
-    assert "| 1 | p (2013) | published | 1.000 | 50 | competition/2013/p_PR.dat |" in text
-    assert "| 2 | a | **rlns** | 0.750 | 3 | this run |" in text  # (1 + 1 + 1 + 1 + 0.5 + 1 + 0.8 + 0.6 + 0.4 + 0.2) / 10
-    assert "| F2 | 1.000 (1.00) | 0.800 (0.00) | 0.600 (0.00) | 0.400 (0.00) | 0.200 (0.00) | 50000 |" in text
+    assert "| 1 | p (2013) | published | 1.000 |  | 50 | competition/2013/p_PR.dat |" in text
+    # (1 + 1 + 1 + 1 + 0.5 + 1 + 0.8 + 0.6 + 0.4 + 0.2) / 10; identical runs: standard error 0
+    assert "| 2 | a | **rlns** | 0.750 | 0.000 | 3 | this run |" in text
+    assert "| F2 | 1.000 (1.00) | 0.800 (0.00) | 0.600 (0.00) | 0.400 (0.00) | 0.200 (0.00) | 3 | 0.000 | 50000 |" in text
