@@ -185,14 +185,6 @@ def test_inertia_weight_runs_from_w_start_to_w_end():
     np.testing.assert_allclose(ws, [0.9 - 0.5 * g / 4 for g in range(1, 5)], rtol=1e-6)
 
 
-def test_same_seed_same_run_other_seed_other_run():
-    problem = catalogue.get_problem("himmelblau")
-    a, b, c = (minimize(CLPSO(), problem, population=40, iterations=30, seed=s) for s in (7, 7, 8))
-    np.testing.assert_array_equal(a.X, b.X)
-    assert a.evaluations == b.evaluations
-    assert not np.array_equal(a.X, c.X)
-
-
 def test_nonfinite_values_count_as_worst_and_never_leak_into_pbest_values():
     r = minimize(CLPSO(), catalogue.get_problem("faulty_sphere"), population=40, iterations=40, seed=0)
     assert r.nonfinite > 0 and not np.isnan(r.f).any()

@@ -181,13 +181,6 @@ def test_personal_bests_never_worsen_and_everything_stays_in_the_box():
         state = new
 
 
-def test_same_seed_same_run_other_seed_other_run():
-    run = lambda seed: minimize(CNMM(), get_problem("himmelblau"), population=40, iterations=15, seed=seed)
-    a, b, c = run(3), run(3), run(4)
-    np.testing.assert_array_equal(a.X, b.X)
-    assert not np.array_equal(a.X, c.X)
-
-
 def test_nonfinite_values_are_survived():
     result = minimize(CNMM(), get_problem("faulty_sphere", dim=5), population=60, iterations=40, seed=0)
     assert result.nonfinite > 0

@@ -68,6 +68,17 @@ def test_every_algorithm_in_conf_builds_with_its_params_defaults_and_runs(name):
     assert np.all((result.X >= problem.lower) & (result.X <= problem.upper)) and result.evaluations >= n
 
 
+@pytest.mark.parametrize("name", ALGORITHMS)
+def test_every_algorithm_gives_the_same_run_for_the_same_seed_and_another_for_another(name):
+    problem = catalogue.get_problem("himmelblau")
+    n = max(catalogue.get_algorithm(name).min_population(), 20)
+    a, b, c = (minimize(catalogue.get_algorithm(name), problem, population=n, iterations=10, seed=s) for s in (3, 3, 4))
+    for x, y in ((a.X, b.X), (a.f, b.f), (a.state.X, b.state.X), (a.history["best"], b.history["best"])):
+        np.testing.assert_array_equal(x, y)  # the answer, the population and the trajectory
+    assert a.evaluations == b.evaluations
+    assert not np.array_equal(a.state.X, c.state.X)
+
+
 @pytest.mark.parametrize("name", PROBLEMS)
 def test_every_problem_in_conf_builds_and_is_named_after_its_config(name, request):
     options = {"instance": "generated"} if name.startswith("cec2015") else {}

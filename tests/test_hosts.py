@@ -214,15 +214,6 @@ def test_bounds_respected_and_memory_never_worsens(name):
         previous = state.f
 
 
-@pytest.mark.parametrize("name", HOSTS)
-def test_same_seed_same_result_other_seed_differs(name):
-    problem = catalogue.get_problem("himmelblau")
-    runs = [minimize(catalogue.get_algorithm(name), problem, population=20, iterations=10, seed=s) for s in (1, 1, 2)]
-    np.testing.assert_array_equal(runs[0].X, runs[1].X)
-    np.testing.assert_array_equal(runs[0].history["best"], runs[1].history["best"])
-    assert not np.array_equal(runs[0].X, runs[2].X)
-
-
 @pytest.mark.parametrize("name, calls_per_iteration", [("ssa", 3), ("pso", 1), ("eo", 1)])
 @pytest.mark.parametrize("population", [7, 30])
 def test_evaluation_count_matches_claim(name, calls_per_iteration, population):

@@ -26,14 +26,6 @@ def test_run_respects_bounds_and_counts_evaluations(name):
 
 
 @pytest.mark.parametrize("name", HYBRIDS)
-def test_same_seed_same_run_other_seed_other_run(name):
-    problem = get_problem("himmelblau")
-    runs = [minimize(get(name), problem, population=50, iterations=5, seed=s) for s in (3, 3, 4)]
-    assert np.array_equal(runs[0].X, runs[1].X) and np.array_equal(runs[0].state.learner.Q, runs[1].state.learner.Q)
-    assert not np.array_equal(runs[0].X, runs[2].X)
-
-
-@pytest.mark.parametrize("name", HYBRIDS)
 def test_fixed_sub_n_mode_uses_that_size_and_learns_nothing(name):
     problem = get_problem("himmelblau")
     algorithm = get(name, sub_n=10)

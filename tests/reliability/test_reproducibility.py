@@ -1,4 +1,5 @@
-"""Same config and seed give bit-identical results across worker counts; metrics properties
+"""Same config and seed give bit-identical results across worker counts (per algorithm:
+tests/test_config.py); metrics properties
 (hypothesis): order invariance, never more than the number of optima, monotone in accuracy."""
 
 from __future__ import annotations
@@ -8,8 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from rlns import catalogue, metrics
-from rlns.optimize import minimize
+from rlns import metrics
 from rlns.problems.toy import Himmelblau
 from tests.reliability.helpers import rlns_run, rows_by_seed
 
@@ -24,14 +24,6 @@ def test_same_seed_same_bits_any_worker_count(tmp_path):
     assert sorted(a) == sorted(b) == [0, 1, 2, 3]
     for seed in a:
         assert a[seed]["final_X"] == b[seed]["final_X"] and a[seed]["final_f"] == b[seed]["final_f"]
-
-
-def test_minimize_is_deterministic_per_seed():
-    for name in ["ssa", "pso", "eo"]:
-        r1 = minimize(catalogue.get_algorithm(name), PROBLEM, population=40, iterations=10, seed=7)
-        r2 = minimize(catalogue.get_algorithm(name), PROBLEM, population=40, iterations=10, seed=7)
-        r3 = minimize(catalogue.get_algorithm(name), PROBLEM, population=40, iterations=10, seed=8)
-        assert np.array_equal(r1.X, r2.X) and not np.array_equal(r1.X, r3.X)
 
 
 # populations: points near the optima (so that some count) and anywhere in the box
