@@ -56,7 +56,6 @@ class CoreSearches:
     sel_X: np.ndarray | None  # (K, keep, d) selections after generation 0; None before any
     sel_f: np.ndarray | None  # (K, keep)
     mean: np.ndarray  # (K, d)
-    old_mean: np.ndarray
     var: np.ndarray  # (K, d) last estimated variances
     mult: np.ndarray  # (K,) distribution multiplier c
     nis: np.ndarray  # (K,) no-improvement stretch
@@ -88,7 +87,6 @@ class AMaLGaMUnivariate:
             sel_X=None,
             sel_f=None,
             mean=means,
-            old_mean=means.copy(),
             var=np.zeros((K, d)),
             mult=np.ones(K),
             nis=np.zeros(K),
@@ -106,13 +104,12 @@ class AMaLGaMUnivariate:
         return s.converged[rows]
 
     @staticmethod
-    def _converged(S: np.ndarray, F: np.ndarray, var: np.ndarray, mult: np.ndarray) -> np.ndarray:
+    def _converged(S: np.ndarray, F: np.ndarray, mean_f: np.ndarray, var: np.ndarray, mult: np.ndarray) -> np.ndarray:
         """[AM13] termination of searches with selections ``S`` (m, k, d), values ``F``
-        (m, k), estimated variances ``var`` and multipliers ``mult``."""
+        (m, k) of mean ``mean_f``, estimated variances ``var`` and multipliers ``mult``."""
         k = F.shape[1]
         m = np.abs(S.sum(axis=1) / k).max(axis=1)
         sd = np.sqrt(var.max(axis=1))
-        mean_f = F.sum(axis=1) / k
         fm = np.abs(mean_f)
         dev = F - mean_f[:, None]
         std_f = np.sqrt((dev * dev).sum(axis=1) / k)  # as np.std: deviations from the mean
@@ -125,20 +122,19 @@ class AMaLGaMUnivariate:
 
         Searches past their first generation hold equal-sized selections and are estimated
         as one stacked array; a first generation (a cluster of any size) row by row."""
-        old_mean = s.mean[rows]
-        s.old_mean[rows] = old_mean
+        old_mean, mult = s.mean[rows], s.mult[rows]
         first_gen = s.generation[rows] == 0
-        later = rows[~first_gen]
+        if first_gen.any():
+            self._estimate_first(s, rows[first_gen])
+            later = rows[~first_gen]
+        else:
+            later = rows
         if len(later):
             S, k = s.sel_X[later], s.sel_X.shape[1]
             mu = np.where((s.mult[later] < 1.0)[:, None], s.best_X[later], S.sum(axis=1) / k)
             s.mean[later] = mu
             s.var[later] = np.full_like(mu, 0.01 * s.edge) if k == 1 else ((S - mu[:, None, :]) ** 2).sum(axis=1) / k
-        for r in rows[first_gen] if first_gen.any() else ():
-            X = s.cluster_X[r]
-            s.mean[r] = s.best_X[r] if s.mult[r] < 1.0 else X.mean(axis=0)
-            s.var[r] = np.full(X.shape[1], 0.01 * s.edge) if len(X) == 1 else ((X - s.mean[r]) ** 2).mean(axis=0)
-        mean, mult = s.mean[rows], s.mult[rows]
+        mean = s.mean[rows]
         scale = np.sqrt(mult[:, None] * s.var[rows])
         Z = rng.standard_normal((len(rows), size - 1, problem.dim))
         new = np.minimum(np.maximum(mean[:, None, :] + scale[:, None, :] * Z, problem.lower), problem.upper)
@@ -153,37 +149,48 @@ class AMaLGaMUnivariate:
             new[:, :n_ams, :] = np.where(ok.any(axis=0)[:, :, None], moved, base)
         return new
 
+    @staticmethod
+    def _estimate_first(s: CoreSearches, rows: np.ndarray) -> None:
+        """Mean and variances of searches ``rows`` from their clusters (any size)."""
+        for r in rows:
+            X = s.cluster_X[r]
+            s.mean[r] = s.best_X[r] if s.mult[r] < 1.0 else X.mean(axis=0)
+            s.var[r] = np.full(X.shape[1], 0.01 * s.edge) if len(X) == 1 else ((X - s.mean[r]) ** 2).mean(axis=0)
+
     def update(self, s: CoreSearches, rows: np.ndarray, new: np.ndarray, f_new: np.ndarray, size: int) -> None:
         """Elitist truncation selection and the [AM13] multiplier update of searches ``rows``
         (all at once: every population here has ``size`` members)."""
         keep = max(int(TAU * size), 1)
+        old_best, var = s.best_f[rows], s.var[rows]
         X = np.concatenate([s.best_X[rows][:, None, :], new], axis=1)
-        f = np.concatenate([s.best_f[rows][:, None], f_new], axis=1)
+        f = np.concatenate([old_best[:, None], f_new], axis=1)
         order = np.argsort(f, axis=1, kind="stable")
         by_row = np.arange(len(rows))[:, None]
         X, f = X[by_row, order], f[by_row, order]
-        old_best = s.best_f[rows]
-        improved = f[:, 0] < old_best
         better = f < old_best[:, None]
         count = better.sum(axis=1)
-        sd = np.sqrt(s.mult[rows, None] * s.var[rows])
+        improved = count > 0  # the best of the generation beats the elite
+        sd = np.sqrt(s.mult[rows, None] * var)
         total = np.where(better[:, :, None], X, 0.0).sum(axis=1)
-        avg = np.divide(total, count[:, None], out=np.zeros_like(total), where=count[:, None] > 0)
+        avg = np.divide(total, count[:, None], out=np.zeros_like(total), where=improved[:, None])
         z = np.divide(avg - s.mean[rows], sd, out=np.zeros_like(sd), where=sd > 0)
-        sdr = np.where(count > 0, np.abs(z).max(axis=1), 0.0)
-        self._multiplier(s, rows, improved, sdr)
+        sdr = np.where(improved, np.abs(z).max(axis=1), 0.0)
+        mult = self._multiplier(s, rows, improved, sdr)
         s.best_X[rows], s.best_f[rows] = X[:, 0], f[:, 0]
         s.generation[rows] += 1
         if s.sel_X is None:
             s.sel_X, s.sel_f = np.empty((s.size, keep, X.shape[2])), np.empty((s.size, keep))
-        s.sel_X[rows], s.sel_f[rows] = X[:, :keep], f[:, :keep]
-        s.converged[rows] = self._converged(X[:, :keep], f[:, :keep], s.var[rows], s.mult[rows])
-        for r, mean_f in zip(rows.tolist(), (f[:, :keep].sum(axis=1) / keep).tolist()):
-            s.history[r].append(mean_f)
+        S, F = X[:, :keep], f[:, :keep]
+        s.sel_X[rows], s.sel_f[rows] = S, F
+        mean_f = F.sum(axis=1) / keep
+        s.converged[rows] = self._converged(S, F, mean_f, var, mult)
+        for r, value in zip(rows.tolist(), mean_f.tolist()):
+            s.history[r].append(value)
 
     @staticmethod
-    def _multiplier(s: CoreSearches, rows: np.ndarray, improved: np.ndarray, sdr: np.ndarray) -> None:
-        """[AM13], with ``NIS_MAX = 25 + d``, for searches ``rows`` at once."""
+    def _multiplier(s: CoreSearches, rows: np.ndarray, improved: np.ndarray, sdr: np.ndarray) -> np.ndarray:
+        """[AM13], with ``NIS_MAX = 25 + d``, for searches ``rows`` at once; returns their new
+        multipliers."""
         nis_max = 25 + s.mean.shape[1]
         mult, nis = s.mult[rows], s.nis[rows]
         up = np.maximum(mult, 1.0)
@@ -191,5 +198,7 @@ class AMaLGaMUnivariate:
         nis_down = np.where(mult <= 1.0, nis + 1, nis)
         down = np.where((mult > 1.0) | (nis_down >= nis_max), mult * ETA_DEC, mult)
         down = np.where((down < 1.0) & (nis_down < nis_max), 1.0, down)
-        s.mult[rows] = np.where(improved, up, down)
+        new = np.where(improved, up, down)
+        s.mult[rows] = new
         s.nis[rows] = np.where(improved, 0, nis_down)
+        return new

@@ -173,15 +173,19 @@ class HillVallEA(Algorithm):
         due = rows[(1 + s.generation[rows]) % APPROACH_EVERY == 0]
         if len(due):
             state.active[due[self._approaching(task, state, due)]] = False
-        rows = rows[state.active[rows]]
-        state.active[rows[self._local(state, rows)]] = False
-        rows = rows[state.active[rows]]
-        done = rows[self.core.terminated(s, rows)]
-        for r in done:
-            if len(state.archive.f) == 0 or s.best_f[r] < state.archive.best + self.params.tolerance:
-                self._offer(state, r)
-        state.active[done] = False
-        return rows[state.active[rows]]
+            rows = rows[state.active[rows]]
+        if state.candidates_f or len(state.archive.f):  # else no search can be predicted local
+            local = self._local(state, rows)
+            state.active[rows[local]] = False
+            rows = rows[~local]
+        stop = self.core.terminated(s, rows)
+        if stop.any():
+            for r in rows[stop]:
+                if len(state.archive.f) == 0 or s.best_f[r] < state.archive.best + self.params.tolerance:
+                    self._offer(state, r)
+            state.active[rows[stop]] = False
+            rows = rows[~stop]
+        return rows
 
     def _approaching(self, task: Task, state: HillVallEAState, rows: np.ndarray) -> np.ndarray:
         """[HV18]: a search whose best joins (5-point test) its nearest archived or
@@ -207,10 +211,9 @@ class HillVallEA(Algorithm):
     def _local(self, state: HillVallEAState, rows: np.ndarray) -> np.ndarray:
         """HillVallEA's code: a search clearly worse than the best optimum whose mean value
         has fallen for 5 generations is stopped when extrapolating that fall to within 1e-12
-        of the best takes more than 50x the generations the slowest optimum took."""
+        of the best takes more than 50x the generations the slowest optimum took. Called
+        once an optimum is known (archived or a candidate)."""
         out = np.zeros(len(rows), dtype=bool)
-        if not state.candidates_f and not len(state.archive.f):
-            return out
         s = state.searches
         best = min([state.archive.best] + list(state.candidates_f))
         slowest = max(state.candidates_gen + [state.slowest])
