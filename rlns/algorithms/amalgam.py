@@ -52,7 +52,6 @@ class CoreSearches:
     """Batched state of ``K`` searches; row ``r`` is one search."""
 
     cluster_X: list[np.ndarray]  # the starting clusters (any size), read by generation 0 only
-    cluster_f: list[np.ndarray]
     sel_X: np.ndarray | None  # (K, keep, d) selections after generation 0; None before any
     sel_f: np.ndarray | None  # (K, keep)
     mean: np.ndarray  # (K, d)
@@ -83,7 +82,6 @@ class AMaLGaMUnivariate:
         K, d = means.shape
         return CoreSearches(
             cluster_X=[X for X, _ in clusters],
-            cluster_f=[f for _, f in clusters],
             sel_X=None,
             sel_f=None,
             mean=means,
@@ -124,14 +122,13 @@ class AMaLGaMUnivariate:
         as one stacked array; a first generation (a cluster of any size) row by row."""
         old_mean, mult = s.mean[rows], s.mult[rows]
         first_gen = s.generation[rows] == 0
+        later, later_mult = rows, mult
         if first_gen.any():
             self._estimate_first(s, rows[first_gen])
-            later = rows[~first_gen]
-        else:
-            later = rows
+            later, later_mult = rows[~first_gen], mult[~first_gen]
         if len(later):
             S, k = s.sel_X[later], s.sel_X.shape[1]
-            mu = np.where((s.mult[later] < 1.0)[:, None], s.best_X[later], S.sum(axis=1) / k)
+            mu = np.where((later_mult < 1.0)[:, None], s.best_X[later], S.sum(axis=1) / k)
             s.mean[later] = mu
             s.var[later] = np.full_like(mu, 0.01 * s.edge) if k == 1 else ((S - mu[:, None, :]) ** 2).sum(axis=1) / k
         mean = s.mean[rows]
