@@ -33,7 +33,6 @@ from __future__ import annotations
 import argparse
 import os
 import subprocess
-import time
 from pathlib import Path
 
 import numpy as np
@@ -42,6 +41,7 @@ from rlns.algorithms.hillvallea import HillVallEA
 from rlns.metrics import cec2013_count
 from rlns.optimize import minimize
 from rlns.problems.cec2013 import make
+from runners.benchmarks import best_cpu_seconds
 
 ACCURACY = 1e-5
 MODES = ("full", "shortcut")
@@ -51,16 +51,16 @@ def port_runs(function: int, runs: int, mode: str, repeats: int = 1) -> list[dic
     problem = make(function)
     shortcut = mode == "shortcut"
     minimize(HillVallEA(stop_at_known_optima=shortcut), problem, population=1, seed=runs, max_evaluations=problem.max_evaluations)
+    alg = HillVallEA(stop_at_known_optima=shortcut)  # holds no run state: one serves every run
     out = []
     for seed in range(runs):
-        times = []
-        for _ in range(repeats):
-            alg = HillVallEA(stop_at_known_optima=shortcut)
-            start = time.process_time()
-            res = minimize(alg, problem, population=1, seed=seed, max_evaluations=problem.max_evaluations)
-            times.append(time.process_time() - start)
+        results = []
+        seconds = best_cpu_seconds(
+            lambda: results.append(minimize(alg, problem, population=1, seed=seed, max_evaluations=problem.max_evaluations)), repeats
+        )
+        res = results[-1]
         found = cec2013_count(res.X, res.f, problem, ACCURACY) if len(res.f) else 0
-        out.append({"seconds": min(times), "evaluations": res.evaluations, "pr": found / len(problem.global_optima)})
+        out.append({"seconds": seconds, "evaluations": res.evaluations, "pr": found / len(problem.global_optima)})
     return out
 
 
