@@ -134,11 +134,9 @@ def ranking(cells: pd.DataFrame, means: pd.DataFrame) -> pd.DataFrame:
         mean_PR=("PR", "mean"), cells=("PR", "size"), runs_min=("runs", "min"), runs_max=("runs", "max")
     )
     if "run_se" in cells:
-        se = cells.dropna(subset=["run_se"]).groupby(["entry", "function"])["run_se"].first()
-        functions = cells.groupby("entry")["function"].nunique()
-        combined = (se**2).groupby("entry").sum() ** 0.5 / functions.reindex(se.index.unique("entry"))
-        complete = se.groupby("entry").size() == functions.reindex(se.index.unique("entry"))
-        per_cell["mean_PR_se"] = per_cell["entry"].map(combined[complete])
+        se = cells.groupby(["entry", "function"])["run_se"].first()  # one per function; NaN: 1 run or published
+        combined = (se**2).groupby("entry").agg(lambda v: np.sqrt(v.sum(skipna=False)) / len(v))
+        per_cell["mean_PR_se"] = per_cell["entry"].map(combined)
     table = pd.concat([per_cell, means.assign(cells=np.nan, runs_min=50, runs_max=50)], ignore_index=True)
     table = table.sort_values("mean_PR", ascending=False, kind="stable").reset_index(drop=True)
     table.insert(0, "rank", table["mean_PR"].rank(ascending=False, method="min").astype(int))
