@@ -210,17 +210,3 @@ def test_seeded_run_finds_all_18_optima_of_cec2013_f6(cec2013_data_dir):
     res = minimize(HillVallEA(), problem, population=1, seed=0, max_evaluations=problem.max_evaluations)
     assert res.evaluations <= problem.max_evaluations == 200_000
     assert cec2013_count(res.X, res.f, problem, accuracy=1e-4) == 18 == len(res.f)  # every optimum, once
-
-
-def test_farthest_subset_matches_the_plain_greedy_selection():
-    X = np.random.default_rng(5).random((1500, 3))
-
-    def plain(X, n, rng):
-        chosen = [int(np.argmax(X[:, rng.integers(X.shape[1])]))]
-        gap = ((X - X[chosen[0]]) ** 2).sum(axis=1)
-        for _ in range(n - 1):
-            chosen.append(int(np.argmax(gap)))
-            gap = np.minimum(gap, ((X - X[chosen[-1]]) ** 2).sum(axis=1))
-        return np.array(chosen)
-
-    assert np.array_equal(hv.farthest_subset(X, 700, np.random.default_rng(1)), plain(X, 700, np.random.default_rng(1)))

@@ -20,7 +20,8 @@ population), a mean, per-coordinate variances and the distribution multiplier ``
 
 Population size ``max(floor(2 / tau + 1), 10 sqrt(d))`` ([AM13], univariate).
 All searches of one batch share one sample size; every generation of every active search
-is one evaluation call.
+is one evaluation call. The arithmetic of a generation after the first runs in compiled
+loops (:mod:`rlns.algorithms.hillvallea_kernels`), bit-identical to its array form.
 """
 
 from __future__ import annotations
@@ -29,6 +30,7 @@ import dataclasses
 
 import numpy as np
 
+from rlns.algorithms import hillvallea_kernels as kernels
 from rlns.problems.base import Problem
 
 TAU = 0.35
@@ -101,50 +103,25 @@ class AMaLGaMUnivariate:
         as :meth:`update` found it for their latest selection."""
         return s.converged[rows]
 
-    @staticmethod
-    def _converged(S: np.ndarray, F: np.ndarray, mean_f: np.ndarray, var: np.ndarray, mult: np.ndarray) -> np.ndarray:
-        """[AM13] termination of searches with selections ``S`` (m, k, d), values ``F``
-        (m, k) of mean ``mean_f``, estimated variances ``var`` and multipliers ``mult``."""
-        k = F.shape[1]
-        m = np.abs(S.sum(axis=1) / k).max(axis=1)
-        sd = np.sqrt(var.max(axis=1))
-        fm = np.abs(mean_f)
-        dev = F - mean_f[:, None]
-        std_f = np.sqrt((dev * dev).sum(axis=1) / k)  # as np.std: deviations from the mean
-        rel_f = np.divide(std_f, fm, out=np.zeros(len(F)), where=fm > 0)
-        spread = np.divide(sd, m, out=sd.copy(), where=m > 0)
-        return (spread < PARAM_STD_TOL) | ((k > 1) & (rel_f < FITNESS_STD_TOL)) | (mult < MULTIPLIER_TOL)
-
     def sample(self, s: CoreSearches, rows: np.ndarray, size: int, problem: Problem, rng: np.random.Generator) -> np.ndarray:
         """Estimate and sample one generation of searches ``rows``: (len(rows), size - 1, d).
 
-        Searches past their first generation hold equal-sized selections and are estimated
-        as one stacked array; a first generation (a cluster of any size) row by row."""
-        old_mean, mult = s.mean[rows], s.mult[rows]
+        A first generation (a cluster of any size) is estimated row by row here; searches
+        past it hold equal-sized selections and are estimated in the compiled kernel
+        (:func:`~rlns.algorithms.hillvallea_kernels.estimate_and_sample`), which also samples,
+        clips and applies the anticipated mean shift."""
+        old_mean = s.mean[rows]
         first_gen = s.generation[rows] == 0
-        later, later_mult = rows, mult
         if first_gen.any():
             self._estimate_first(s, rows[first_gen])
-            later, later_mult = rows[~first_gen], mult[~first_gen]
-        if len(later):
-            S, k = s.sel_X[later], s.sel_X.shape[1]
-            mu = np.where((later_mult < 1.0)[:, None], s.best_X[later], S.sum(axis=1) / k)
-            s.mean[later] = mu
-            s.var[later] = np.full_like(mu, 0.01 * s.edge) if k == 1 else ((S - mu[:, None, :]) ** 2).sum(axis=1) / k
-        mean = s.mean[rows]
-        scale = np.sqrt(mult[:, None] * s.var[rows])
-        Z = rng.standard_normal((len(rows), size - 1, problem.dim))
-        new = np.minimum(np.maximum(mean[:, None, :] + scale[:, None, :] * Z, problem.lower), problem.upper)
+        d = problem.dim
+        Z = rng.standard_normal((len(rows), size - 1, d))
+        sel_X = np.empty((0, 1, d)) if s.sel_X is None else s.sel_X
         n_ams = min(int(0.5 * TAU * size), size - 1)
-        if n_ams > 0:
-            shift = (DELTA_AMS * mult)[:, None] * (mean - old_mean)
-            base = new[:, :n_ams, :]
-            # halvings h = 0..11 of the move at once; the first that stays in the box is taken
-            trials = base[None] + AMS_STEPS[:, None, None, None] * shift[None, :, None, :]
-            ok = ((trials >= problem.lower) & (trials <= problem.upper)).all(axis=3)
-            moved = base + AMS_STEPS[ok.argmax(axis=0)][:, :, None] * shift[:, None, :]
-            new[:, :n_ams, :] = np.where(ok.any(axis=0)[:, :, None], moved, base)
-        return new
+        return kernels.estimate_and_sample(
+            sel_X, s.best_X, s.mean, s.var, s.mult, rows[~first_gen], rows, old_mean, Z,
+            problem.lower, problem.upper, n_ams, s.edge, DELTA_AMS, AMS_STEPS,
+        )  # fmt: skip
 
     @staticmethod
     def _estimate_first(s: CoreSearches, rows: np.ndarray) -> None:
@@ -155,47 +132,16 @@ class AMaLGaMUnivariate:
             s.var[r] = np.full(X.shape[1], 0.01 * s.edge) if len(X) == 1 else ((X - s.mean[r]) ** 2).mean(axis=0)
 
     def update(self, s: CoreSearches, rows: np.ndarray, new: np.ndarray, f_new: np.ndarray, size: int) -> None:
-        """Elitist truncation selection and the [AM13] multiplier update of searches ``rows``
-        (all at once: every population here has ``size`` members)."""
+        """Elitist truncation selection, the [AM13] multiplier update (``NIS_MAX = 25 + d``)
+        and the termination test of searches ``rows``, all in the compiled kernel
+        (:func:`~rlns.algorithms.hillvallea_kernels.select_and_adapt`): every population here
+        has ``size`` members."""
         keep = max(int(TAU * size), 1)
-        old_best, var = s.best_f[rows], s.var[rows]
-        X = np.concatenate([s.best_X[rows][:, None, :], new], axis=1)
-        f = np.concatenate([old_best[:, None], f_new], axis=1)
-        order = np.argsort(f, axis=1, kind="stable")
-        by_row = np.arange(len(rows))[:, None]
-        X, f = X[by_row, order], f[by_row, order]
-        better = f < old_best[:, None]
-        count = better.sum(axis=1)
-        improved = count > 0  # the best of the generation beats the elite
-        sd = np.sqrt(s.mult[rows, None] * var)
-        total = np.where(better[:, :, None], X, 0.0).sum(axis=1)
-        avg = np.divide(total, count[:, None], out=np.zeros_like(total), where=improved[:, None])
-        z = np.divide(avg - s.mean[rows], sd, out=np.zeros_like(sd), where=sd > 0)
-        sdr = np.where(improved, np.abs(z).max(axis=1), 0.0)
-        mult = self._multiplier(s, rows, improved, sdr)
-        s.best_X[rows], s.best_f[rows] = X[:, 0], f[:, 0]
-        s.generation[rows] += 1
         if s.sel_X is None:
-            s.sel_X, s.sel_f = np.empty((s.size, keep, X.shape[2])), np.empty((s.size, keep))
-        S, F = X[:, :keep], f[:, :keep]
-        s.sel_X[rows], s.sel_f[rows] = S, F
-        mean_f = F.sum(axis=1) / keep
-        s.converged[rows] = self._converged(S, F, mean_f, var, mult)
+            s.sel_X, s.sel_f = np.empty((s.size, keep, new.shape[2])), np.empty((s.size, keep))
+        mean_f = kernels.select_and_adapt(
+            s.best_X, s.best_f, s.mean, s.var, s.mult, s.nis, s.generation, s.sel_X, s.sel_f, s.converged,
+            rows, new, f_new, keep, 25 + s.mean.shape[1], ETA_DEC, THETA_SDR, PARAM_STD_TOL, FITNESS_STD_TOL, MULTIPLIER_TOL,
+        )  # fmt: skip
         for r, value in zip(rows.tolist(), mean_f.tolist()):
             s.history[r].append(value)
-
-    @staticmethod
-    def _multiplier(s: CoreSearches, rows: np.ndarray, improved: np.ndarray, sdr: np.ndarray) -> np.ndarray:
-        """[AM13], with ``NIS_MAX = 25 + d``, for searches ``rows`` at once; returns their new
-        multipliers."""
-        nis_max = 25 + s.mean.shape[1]
-        mult, nis = s.mult[rows], s.nis[rows]
-        up = np.maximum(mult, 1.0)
-        up = np.where(sdr > THETA_SDR, up / ETA_DEC, up)
-        nis_down = np.where(mult <= 1.0, nis + 1, nis)
-        down = np.where((mult > 1.0) | (nis_down >= nis_max), mult * ETA_DEC, mult)
-        down = np.where((down < 1.0) & (nis_down < nis_max), 1.0, down)
-        new = np.where(improved, up, down)
-        s.mult[rows] = new
-        s.nis[rows] = np.where(improved, 0, nis_down)
-        return new

@@ -28,13 +28,14 @@ from collections.abc import Callable
 import numpy as np
 from scipy.spatial import cKDTree
 
+from rlns.algorithms import hillvallea_kernels as kernels
 from rlns.problems.base import Problem
 
 Evaluate = Callable[[np.ndarray], np.ndarray]
 ARCHIVE_TRIALS = 5  # [HV18]: interior points of the archive's duplicate test
 REJECTION = 0.9  # [HV19]: probability that a sample inside an explored cluster is redrawn
 FARTHEST_BLOCK = 64  # points per block of the farthest-point search's running maxima
-FARTHEST_DENSE_POINTS = 1024  # samples of at most this many points update every gap per step (faster there)
+FARTHEST_DENSE_POINTS = 4096  # samples of at most this many points take the compiled every-gap loop (faster there, measured)
 RESOLUTION = 16  # an interior point is worse only beyond 16 ulps of the worse end (rounding noise)
 
 
@@ -261,7 +262,7 @@ def farthest_subset(X: np.ndarray, n: int, rng: np.random.Generator) -> np.ndarr
     then repeatedly take the point farthest from those taken. Indices of ``n`` rows.
 
     Points are visited in a k-d tree's leaf order (neighbours in space are neighbours in
-    index). A small sample updates every point's gap to the taken set per step; a large
+    index). A small sample updates every point's gap per step in a compiled loop; a large
     one only the points a ball query returns (a new point can only lower the gaps of points
     within the current largest gap of it), finding the largest gap from per-block maxima.
     Both take the same points (the first of equal gaps in leaf order).
@@ -272,19 +273,8 @@ def farthest_subset(X: np.ndarray, n: int, rng: np.random.Generator) -> np.ndarr
     order = cKDTree(X).indices
     Y = X[order]
     nxt = int(np.flatnonzero(order == first)[0])
-    pick = _farthest_dense if len(Y) <= FARTHEST_DENSE_POINTS else _farthest_tree
+    pick = kernels.farthest_points if len(Y) <= FARTHEST_DENSE_POINTS else _farthest_tree
     return order[pick(Y, n, nxt)]
-
-
-def _farthest_dense(Y: np.ndarray, n: int, nxt: int) -> np.ndarray:
-    gap = ((Y - Y[nxt]) ** 2).sum(axis=1)
-    chosen = np.empty(n, dtype=int)
-    chosen[0] = nxt
-    for m in range(1, n):
-        nxt = int(gap.argmax())
-        chosen[m] = nxt
-        np.minimum(gap, ((Y - Y[nxt]) ** 2).sum(axis=1), out=gap)
-    return chosen
 
 
 def _farthest_tree(Y: np.ndarray, n: int, nxt: int) -> np.ndarray:

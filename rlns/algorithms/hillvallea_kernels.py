@@ -1,0 +1,280 @@
+"""Compiled (numba) loops of HillVallEA's hot paths: one AMaLGaM-Univariate generation of
+many small searches, and the greedy farthest-point selection of a small sample.
+
+HillVallEA runs a handful of searches of 8-40 members each; as numpy array operations a
+generation is about a hundred calls of a microsecond each, more than the evaluations of
+the small CEC 2013 functions cost. These kernels do the same arithmetic in one compiled
+loop. They give the very numbers of the numpy formulation they replaced, bit for bit:
+every sum adds in numpy's order (:func:`add_reduce`), every other operation is one IEEE
+operation in the same order, and no fast-math is used. The rules and their sources are in
+:mod:`rlns.algorithms.amalgam` and :mod:`rlns.algorithms.hillvalley`.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+PAIRWISE_BLOCK = 128  # numpy's PW_BLOCKSIZE
+jit = numba.njit(cache=True, nogil=True)
+
+
+@jit
+def _pairwise_block(a: np.ndarray, start: int, n: int) -> float:
+    """numpy's pairwise summation of ``a[start:start + n]`` for ``n <= 128``
+    (numpy/_core/src/umath/loops_utils.h): below 8 terms one by one from 0, else in eight
+    interleaved partial sums combined as a tree, then the remainder one by one."""
+    if n < 8:
+        res = 0.0
+        for i in range(n):
+            res += a[start + i]
+        return res
+    r0, r1, r2, r3 = a[start], a[start + 1], a[start + 2], a[start + 3]
+    r4, r5, r6, r7 = a[start + 4], a[start + 5], a[start + 6], a[start + 7]
+    i = 8
+    while i < n - n % 8:
+        j = start + i
+        r0 += a[j]
+        r1 += a[j + 1]
+        r2 += a[j + 2]
+        r3 += a[j + 3]
+        r4 += a[j + 4]
+        r5 += a[j + 5]
+        r6 += a[j + 6]
+        r7 += a[j + 7]
+        i += 8
+    res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+    while i < n:
+        res += a[start + i]
+        i += 1
+    return res
+
+
+@jit
+def _pairwise(a: np.ndarray, start: int, n: int) -> float:
+    """numpy's pairwise summation of ``a[start:start + n]``: beyond 128 terms, the sum of
+    the two halves' sums (the first half a multiple of 8 long), each formed alike. The
+    halving is walked with an explicit stack (numba's cache does not keep recursive
+    functions safely)."""
+    if n <= PAIRWISE_BLOCK:
+        return _pairwise_block(a, start, n)
+    depth = 64
+    f_start = np.empty(depth, np.int64)
+    f_n = np.empty(depth, np.int64)
+    f_phase = np.empty(depth, np.int64)
+    sums = np.empty(depth)
+    f_start[0], f_n[0], f_phase[0] = start, n, 0
+    top, done = 1, 0
+    while top:
+        t = top - 1
+        if f_n[t] <= PAIRWISE_BLOCK:
+            sums[done] = _pairwise_block(a, f_start[t], f_n[t])
+            done += 1
+            top -= 1
+            continue
+        half = f_n[t] // 2
+        half -= half % 8
+        if f_phase[t] == 0:  # the first half next
+            f_phase[t] = 1
+            f_start[top], f_n[top], f_phase[top] = f_start[t], half, 0
+            top += 1
+        elif f_phase[t] == 1:  # then the second
+            f_phase[t] = 2
+            f_start[top], f_n[top], f_phase[top] = f_start[t] + half, f_n[t] - half, 0
+            top += 1
+        else:  # both known: their sum
+            sums[done - 2] = sums[done - 2] + sums[done - 1]
+            done -= 1
+            top -= 1
+    return sums[0]
+
+
+@jit
+def add_reduce(a: np.ndarray, inner: bool) -> float:
+    """``a``'s sum as numpy's ``sum(axis)`` forms it: pairwise when the summed axis is the
+    inner loop of the reduction (a row of a 2-D array; the members' axis of a
+    (searches, members, d) array when ``d == 1``), else one by one from the first term
+    (the members' axis when ``d > 1``: numpy adds whole member rows in turn)."""
+    if inner:
+        return _pairwise(a, 0, len(a))
+    res = a[0]
+    for i in range(1, len(a)):
+        res += a[i]
+    return res
+
+
+@jit
+def estimate_and_sample(sel_X, best_X, mean, var, mult, later, rows, old_mean, Z, lower, upper, n_ams, edge, delta_ams, steps):
+    """[AM13] maximum-likelihood estimate of searches ``later`` from their selections (the
+    mean is the best solution while ``c < 1``; one member: variance ``0.01 * edge``), then
+    the generation's points of searches ``rows``: ``mean + sqrt(c var) * Z`` clipped to the
+    box, the first ``n_ams`` moved by the anticipated mean shift ``delta_ams * c *
+    (mean - old_mean)`` times the first of ``steps`` that keeps them in the box.
+    Writes ``mean``/``var`` of ``later``; returns the points (len(rows), members, d)."""
+    k, d = sel_X.shape[1], mean.shape[1]
+    inner = d == 1
+    for r in later:
+        S = sel_X[r]
+        for c in range(d):
+            mean[r, c] = best_X[r, c] if mult[r] < 1.0 else add_reduce(S[:, c], inner) / k
+        if k == 1:
+            var[r, :] = 0.01 * edge
+        else:
+            for c in range(d):
+                dev = S[:, c] - mean[r, c]
+                var[r, c] = add_reduce(dev * dev, inner) / k
+    n, members = len(rows), Z.shape[1]
+    new = np.empty((n, members, d))
+    shift = np.empty(d)
+    for i in range(n):
+        r = rows[i]
+        for c in range(d):
+            scale = np.sqrt(mult[r] * var[r, c])
+            new[i, :, c] = np.minimum(np.maximum(mean[r, c] + scale * Z[i, :, c], lower[c]), upper[c])
+            shift[c] = (delta_ams * mult[r]) * (mean[r, c] - old_mean[i, c])
+        for j in range(n_ams):
+            for step in steps:
+                inside = True
+                for c in range(d):
+                    t = new[i, j, c] + step * shift[c]
+                    if not (t >= lower[c] and t <= upper[c]):
+                        inside = False
+                        break
+                if inside:
+                    for c in range(d):
+                        new[i, j, c] = new[i, j, c] + step * shift[c]
+                    break
+    return new
+
+
+@jit
+def _stable_order(f: np.ndarray) -> np.ndarray:
+    """``np.argsort(f, kind="stable")`` for a short row (insertion sort; NaN last)."""
+    n = len(f)
+    order = np.arange(n)
+    for i in range(1, n):
+        o = order[i]
+        v = f[o]
+        j = i - 1
+        while j >= 0 and (v < f[order[j]] or (f[order[j]] != f[order[j]] and v == v)):
+            order[j + 1] = order[j]
+            j -= 1
+        order[j + 1] = o
+    return order
+
+
+@jit
+def select_and_adapt(
+    best_X, best_f, mean, var, mult, nis, generation, sel_X, sel_f, converged, rows, new, f_new, keep, nis_max,
+    eta_dec, theta_sdr, param_tol, fitness_tol, multiplier_tol,
+):  # fmt: skip
+    """One generation's end for searches ``rows`` ([AM13]): elitist truncation selection of
+    the best ``keep`` of the elite and ``new``; the standard-deviation ratio of the points
+    that beat the elite; the distribution multiplier rule; the termination test of the new
+    selection. Writes the searches' state; returns each search's mean selection value."""
+    n, d = len(rows), mean.shape[1]
+    size = new.shape[1] + 1
+    inner = d == 1
+    X = np.empty((size, d))
+    f = np.empty(size)
+    total = np.empty(size)
+    mean_f = np.empty(n)
+    for i in range(n):
+        r = rows[i]
+        old_best = best_f[r]
+        X[0] = best_X[r]
+        X[1:] = new[i]
+        f[0] = old_best
+        f[1:] = f_new[i]
+        order = _stable_order(f)
+        X, f = X[order], f[order]
+        count = 0
+        for j in range(size):
+            if f[j] < old_best:
+                count += 1
+        improved = count > 0
+        sdr = 0.0
+        if improved:
+            for c in range(d):
+                for j in range(size):
+                    total[j] = X[j, c] if f[j] < old_best else 0.0
+                avg = add_reduce(total, inner) / count
+                sd = np.sqrt(mult[r] * var[r, c])
+                z = (avg - mean[r, c]) / sd if sd > 0 else 0.0
+                if abs(z) > sdr or abs(z) != abs(z):  # a NaN stays, as in numpy's max
+                    sdr = abs(z)
+        # the distribution multiplier ([AM13]) with NIS_MAX
+        c_old = mult[r]
+        if improved:
+            up = max(c_old, 1.0)
+            mult[r] = up / eta_dec if sdr > theta_sdr else up
+            nis[r] = 0.0
+        else:
+            nis_down = nis[r] + 1 if c_old <= 1.0 else nis[r]
+            down = c_old * eta_dec if (c_old > 1.0 or nis_down >= nis_max) else c_old
+            mult[r] = 1.0 if (down < 1.0 and nis_down < nis_max) else down
+            nis[r] = nis_down
+        best_X[r] = X[0]
+        best_f[r] = f[0]
+        generation[r] += 1
+        sel_X[r] = X[:keep]
+        sel_f[r] = f[:keep]
+        mean_f[i] = _pairwise(f, 0, keep) / keep
+        # termination of the new selection
+        m, sd_max = 0.0, 0.0
+        for c in range(d):
+            m = max(m, abs(add_reduce(X[:keep, c], inner) / keep))
+            sd_max = max(sd_max, var[r, c])
+        sd_max = np.sqrt(sd_max)
+        for j in range(keep):
+            total[j] = (f[j] - mean_f[i]) * (f[j] - mean_f[i])
+        std_f = np.sqrt(_pairwise(total, 0, keep) / keep)
+        fm = abs(mean_f[i])
+        rel_f = std_f / fm if fm > 0 else 0.0
+        spread = sd_max / m if m > 0 else sd_max
+        converged[r] = spread < param_tol or (keep > 1 and rel_f < fitness_tol) or mult[r] < multiplier_tol
+    return mean_f
+
+
+@jit
+def _lower_gaps(Y: np.ndarray, j: int, gap: np.ndarray, sq: np.ndarray, first: bool) -> None:
+    """``gap[i] = min(gap[i], ((Y[i] - Y[j]) ** 2).sum())`` for every row ``i`` (all set when
+    ``first``), each sum formed as numpy sums a row (pairwise; below 8 terms in turn)."""
+    m, d = Y.shape
+    if d < 8:
+        for i in range(m):
+            res = 0.0
+            for c in range(d):
+                t = Y[i, c] - Y[j, c]
+                res += t * t
+            if first or res < gap[i]:
+                gap[i] = res
+        return
+    for i in range(m):
+        for c in range(d):
+            t = Y[i, c] - Y[j, c]
+            sq[c] = t * t
+        res = _pairwise(sq, 0, d)
+        if first or res < gap[i]:
+            gap[i] = res
+
+
+@jit
+def farthest_points(Y: np.ndarray, n: int, first: int) -> np.ndarray:
+    """Greedy scattered subset of ``n`` rows of ``Y`` starting at row ``first``: each next
+    row is the first of the largest squared distances to the rows taken (every gap updated
+    per step)."""
+    gap = np.empty(Y.shape[0])
+    sq = np.empty(Y.shape[1])
+    chosen = np.empty(n, np.int64)
+    _lower_gaps(Y, first, gap, sq, True)
+    chosen[0] = first
+    for step in range(1, n):
+        nxt = 0
+        for i in range(1, len(gap)):
+            if gap[i] > gap[nxt]:
+                nxt = i
+        chosen[step] = nxt
+        if step < n - 1:
+            _lower_gaps(Y, nxt, gap, sq, False)
+    return chosen

@@ -1,0 +1,157 @@
+"""The compiled HillVallEA kernels give the numbers of the numpy formulation they replaced,
+bit for bit (rlns/algorithms/hillvallea_kernels.py).
+
+The reference below is the array formulation AMaLGaM-Univariate had before the kernels
+(commit fdb9ee1), kept here only as the oracle: both are run from equal states on equal
+random numbers and every state array is compared exactly after every generation, over
+dimensions and population sizes that take every summation order numpy uses (rows below
+and above 8 terms, the members' axis with d == 1 and d > 1)."""
+
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+import pytest
+
+from rlns.algorithms import hillvallea_kernels as kernels
+from rlns.algorithms import hillvalley as hv
+from rlns.algorithms.amalgam import (
+    AMS_STEPS, DELTA_AMS, ETA_DEC, FITNESS_STD_TOL, MULTIPLIER_TOL, PARAM_STD_TOL, TAU, THETA_SDR, AMaLGaMUnivariate,
+)  # fmt: skip
+from rlns.problems.function import FunctionProblem
+
+
+class NumpyAMaLGaM(AMaLGaMUnivariate):
+    """The former numpy formulation of one generation (the oracle)."""
+
+    def sample(self, s, rows, size, problem, rng):
+        old_mean, mult = s.mean[rows], s.mult[rows]
+        first_gen = s.generation[rows] == 0
+        later, later_mult = rows, mult
+        if first_gen.any():
+            self._estimate_first(s, rows[first_gen])
+            later, later_mult = rows[~first_gen], mult[~first_gen]
+        if len(later):
+            S, k = s.sel_X[later], s.sel_X.shape[1]
+            mu = np.where((later_mult < 1.0)[:, None], s.best_X[later], S.sum(axis=1) / k)
+            s.mean[later] = mu
+            s.var[later] = np.full_like(mu, 0.01 * s.edge) if k == 1 else ((S - mu[:, None, :]) ** 2).sum(axis=1) / k
+        mean = s.mean[rows]
+        scale = np.sqrt(mult[:, None] * s.var[rows])
+        Z = rng.standard_normal((len(rows), size - 1, problem.dim))
+        new = np.minimum(np.maximum(mean[:, None, :] + scale[:, None, :] * Z, problem.lower), problem.upper)
+        n_ams = min(int(0.5 * TAU * size), size - 1)
+        shift = (DELTA_AMS * mult)[:, None] * (mean - old_mean)
+        base = new[:, :n_ams, :]
+        trials = base[None] + AMS_STEPS[:, None, None, None] * shift[None, :, None, :]
+        ok = ((trials >= problem.lower) & (trials <= problem.upper)).all(axis=3)
+        moved = base + AMS_STEPS[ok.argmax(axis=0)][:, :, None] * shift[:, None, :]
+        new[:, :n_ams, :] = np.where(ok.any(axis=0)[:, :, None], moved, base)
+        return new
+
+    def update(self, s, rows, new, f_new, size):
+        keep = max(int(TAU * size), 1)
+        old_best, var = s.best_f[rows], s.var[rows]
+        X = np.concatenate([s.best_X[rows][:, None, :], new], axis=1)
+        f = np.concatenate([old_best[:, None], f_new], axis=1)
+        order = np.argsort(f, axis=1, kind="stable")
+        by_row = np.arange(len(rows))[:, None]
+        X, f = X[by_row, order], f[by_row, order]
+        better = f < old_best[:, None]
+        count = better.sum(axis=1)
+        improved = count > 0
+        sd = np.sqrt(s.mult[rows, None] * var)
+        total = np.where(better[:, :, None], X, 0.0).sum(axis=1)
+        avg = np.divide(total, count[:, None], out=np.zeros_like(total), where=improved[:, None])
+        z = np.divide(avg - s.mean[rows], sd, out=np.zeros_like(sd), where=sd > 0)
+        sdr = np.where(improved, np.abs(z).max(axis=1), 0.0)
+        nis_max = 25 + s.mean.shape[1]
+        mult, nis = s.mult[rows], s.nis[rows]
+        up = np.maximum(mult, 1.0)
+        up = np.where(sdr > THETA_SDR, up / ETA_DEC, up)
+        nis_down = np.where(mult <= 1.0, nis + 1, nis)
+        down = np.where((mult > 1.0) | (nis_down >= nis_max), mult * ETA_DEC, mult)
+        down = np.where((down < 1.0) & (nis_down < nis_max), 1.0, down)
+        mult = np.where(improved, up, down)
+        s.mult[rows], s.nis[rows] = mult, np.where(improved, 0, nis_down)
+        s.best_X[rows], s.best_f[rows] = X[:, 0], f[:, 0]
+        s.generation[rows] += 1
+        if s.sel_X is None:
+            s.sel_X, s.sel_f = np.empty((s.size, keep, X.shape[2])), np.empty((s.size, keep))
+        S, F = X[:, :keep], f[:, :keep]
+        s.sel_X[rows], s.sel_f[rows] = S, F
+        mean_f = F.sum(axis=1) / keep
+        m = np.abs(S.sum(axis=1) / keep).max(axis=1)
+        sd = np.sqrt(var.max(axis=1))
+        fm = np.abs(mean_f)
+        dev = F - mean_f[:, None]
+        std_f = np.sqrt((dev * dev).sum(axis=1) / keep)
+        rel_f = np.divide(std_f, fm, out=np.zeros(len(F)), where=fm > 0)
+        spread = np.divide(sd, m, out=sd.copy(), where=m > 0)
+        s.converged[rows] = (spread < PARAM_STD_TOL) | ((keep > 1) & (rel_f < FITNESS_STD_TOL)) | (mult < MULTIPLIER_TOL)
+        for r, value in zip(rows.tolist(), mean_f.tolist()):
+            s.history[r].append(value)
+
+
+STATE = ("mean", "var", "mult", "nis", "best_X", "best_f", "generation", "sel_X", "sel_f", "converged")
+
+
+@pytest.mark.parametrize("dim, size", [(1, 8), (1, 40), (2, 11), (3, 60), (20, 35), (5, 400)])
+def test_kernels_reproduce_the_numpy_generation_bit_for_bit(dim, size):
+    # a sphere rounded to 4 decimals: ties (the stable sort), generations without improvement (c < 1, NIS)
+    stepped = lambda X: np.round(((X - 0.3) ** 2).sum(axis=1), 4)  # noqa: E731
+    problem = FunctionProblem(stepped, [(-2.0, 1.0)] * dim, vectorized=True)
+    rng = np.random.default_rng(dim * 1000 + size)
+    clusters = []
+    for members in (1, 3, 12, 30):
+        X = problem.sample_uniform(members, rng)
+        f = problem.evaluate(X)
+        order = np.argsort(f, kind="stable")
+        clusters.append((X[order], f[order]))
+    ours, oracle = AMaLGaMUnivariate(), NumpyAMaLGaM()
+    s = ours.start(clusters, edge=0.05)
+    t = copy.deepcopy(s)
+    rng_s, rng_t = np.random.default_rng(7), np.random.default_rng(7)
+    seen_up = seen_down = False
+    for generation in range(250):
+        rows = np.arange(s.size)[generation % 2 :: 1 + generation % 2]  # varying subsets of searches
+        new_s = ours.sample(s, rows, size, problem, rng_s)
+        new_t = oracle.sample(t, rows, size, problem, rng_t)
+        assert np.array_equal(new_s, new_t)
+        f_new = problem.evaluate(new_s.reshape(-1, dim)).reshape(new_s.shape[:2])
+        ours.update(s, rows, new_s, f_new, size)
+        oracle.update(t, rows, new_t, f_new.copy(), size)
+        for name in STATE:
+            assert np.array_equal(getattr(s, name), getattr(t, name)), (generation, name)
+        assert s.history == t.history
+        seen_up, seen_down = seen_up or (s.mult > 1.0).any(), seen_down or (s.mult < 1.0).any()
+    assert seen_up and seen_down and s.converged.any()  # the multiplier rule and the termination test were exercised
+
+
+@pytest.mark.parametrize("n", [1, 2, 7, 8, 9, 15, 16, 17, 127, 128, 129, 130, 255, 256, 257, 1000, 1031])
+def test_add_reduce_sums_in_numpys_order(n):
+    rng = np.random.default_rng(n)
+    a = rng.standard_normal(n) * 10.0 ** rng.integers(-8, 8, n)  # magnitudes where the order shows
+    assert kernels.add_reduce(a, True) == a.sum()  # a row: pairwise
+    S = rng.standard_normal((2, n, 3)) * 10.0 ** rng.integers(-8, 8, (2, n, 3))
+    assert all(kernels.add_reduce(S[r, :, c], False) == S.sum(axis=1)[r, c] for r in range(2) for c in range(3))  # d > 1
+    S1 = S[:, :, :1]
+    assert all(kernels.add_reduce(S1[r, :, 0], True) == S1.sum(axis=1)[r, 0] for r in range(2))  # d == 1: pairwise again
+
+
+@pytest.mark.parametrize("dim", [1, 3, 10])
+@pytest.mark.parametrize("dense_up_to", [0, 10**6])  # the k-d tree's path, the compiled every-gap loop
+def test_farthest_subset_matches_the_plain_greedy_selection(dim, dense_up_to, monkeypatch):
+    monkeypatch.setattr(hv, "FARTHEST_DENSE_POINTS", dense_up_to)
+    X = np.random.default_rng(5).random((1500, dim))
+
+    def plain(X, n, rng):
+        chosen = [int(np.argmax(X[:, rng.integers(X.shape[1])]))]
+        gap = ((X - X[chosen[0]]) ** 2).sum(axis=1)
+        for _ in range(n - 1):
+            chosen.append(int(np.argmax(gap)))
+            gap = np.minimum(gap, ((X - X[chosen[-1]]) ** 2).sum(axis=1))
+        return np.array(chosen)
+
+    assert np.array_equal(hv.farthest_subset(X, 700, np.random.default_rng(1)), plain(X, 700, np.random.default_rng(1)))
