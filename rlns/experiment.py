@@ -19,6 +19,7 @@ import functools
 import json
 import os
 import subprocess
+import time
 import warnings
 from pathlib import Path
 from typing import Any
@@ -40,6 +41,9 @@ from rlns.results import (
     run_path,
     write_run,
 )
+
+LOCK_HOLDER_POLLS = 50  # a refused runner waits up to 50 x 20 ms for the holder's pid line
+LOCK_HOLDER_POLL_S = 0.02
 
 
 class ExperimentLocked(RuntimeError):
@@ -238,8 +242,7 @@ class CellLock:
         try:
             fcntl.flock(self.fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            self.fh.seek(0)
-            holder = self.fh.read().strip() or "another process"
+            holder = self._holder()
             self.fh.close()
             raise ExperimentLocked(
                 f"{self.path.parent} is being written by {holder}; wait for it to finish "
@@ -251,7 +254,19 @@ class CellLock:
         self.fh.flush()
         return self
 
+    def _holder(self) -> str:
+        """The holder's line; it writes it just after taking the lock, so wait for it briefly."""
+        for _ in range(LOCK_HOLDER_POLLS):
+            self.fh.seek(0)
+            holder = self.fh.read().strip()
+            if holder:
+                return holder
+            time.sleep(LOCK_HOLDER_POLL_S)
+        return "another process"
+
     def __exit__(self, *exc):
+        self.fh.seek(0)
+        self.fh.truncate()  # no stale holder line for the next process to read
         self.fh.close()
 
 

@@ -4,11 +4,15 @@ file ever carries a final name. Two concurrent runners on one folder do not corr
 
 from __future__ import annotations
 
+import fcntl
 import os
 import signal
+import threading
 import time
 
-from rlns.experiment import CellLock
+import pytest
+
+from rlns.experiment import CellLock, ExperimentLocked
 from rlns.results import check_file
 from tests.reliability.helpers import rlns_run, rows_by_seed, run_files, start_rlns_run
 
@@ -74,3 +78,20 @@ def test_two_concurrent_runners_leave_each_run_once(tmp_path, cec_data_dir):
         assert "is being written by pid" in refused.stderr.read()
     rows = rows_by_seed(results)  # asserts each seed present exactly once
     assert sorted(rows) == list(range(8))
+
+
+def test_a_refused_runner_names_a_holder_that_writes_its_line_late(tmp_path):
+    """The holder writes its pid just after taking the lock; a runner refused in between
+    waits for that line instead of saying "another process", and no stale line is left."""
+    lock = tmp_path / ".lock"
+    with open(lock, "a+") as held:
+        fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)  # taken, line not yet written
+        late = threading.Timer(0.1, lambda: (held.write("pid 4242 since now"), held.flush()))
+        late.start()
+        with pytest.raises(ExperimentLocked, match="is being written by pid 4242"):
+            with CellLock(tmp_path):
+                pass
+        late.join()
+    with CellLock(tmp_path):
+        assert f"pid {os.getpid()}" in lock.read_text()
+    assert lock.read_text() == ""  # released: the next refused runner cannot read a stale pid
