@@ -30,8 +30,9 @@ Default algorithm (``algorithm=None``): ``hillvallea`` for ``keep="global"``, th
 rlns's algorithms across the CEC 2013 league table (results/tables/cec2013.md: mean peak
 ratio 0.884 over 50 seeds, 3rd of 54 entries behind the published HillVallEA19 (0.892) and
 HillVallEA (0.885)); ``cde`` (NCDE, Qu, Suganthan & Liang 2012) for ``keep="all"``,
-because HillVallEA's archive keeps only optima of the best value, so it reports no local minimum (six-hump camel back, ``keep="all"``:
-hillvallea 2 of 6 minima, cde 2 global + 4 local in 30/30 seeds). ``DEFAULT_ALGORITHM``
+because HillVallEA's archive keeps only optima of the best value, so it reports no local
+minimum (six-hump camel back, ``keep="all"``: hillvallea 2 of 6 minima, cde 2 global + 4
+local in 30/30 seeds). ``DEFAULT_ALGORITHM``
 holds the two choices.
 """
 

@@ -50,8 +50,8 @@ MODES = ("full", "shortcut")
 def port_runs(function: int, runs: int, mode: str, repeats: int = 1) -> list[dict]:
     problem = make(function)
     shortcut = mode == "shortcut"
-    minimize(HillVallEA(stop_at_known_optima=shortcut), problem, population=1, seed=runs, max_evaluations=problem.max_evaluations)
     alg = HillVallEA(stop_at_known_optima=shortcut)  # holds no run state: one serves every run
+    minimize(alg, problem, population=1, seed=runs, max_evaluations=problem.max_evaluations)  # untimed warm-up
     out = []
     for seed in range(runs):
         results = []
