@@ -24,7 +24,9 @@ and their measurements: docs/find_optima.md):
    (:func:`rlns.niches.seed_merge`) with ``radius``;
 4. ``polish=True``: refines each representative, best first, with L-BFGS-B inside the
    bounds on central-difference gradients (:mod:`rlns.find_polish`) while the reserve
-   lasts; then merges again with ``radius``;
+   lasts; then merges again with ``radius``; then descends from up to ``PROBES`` (8)
+   uniform points on what the budget has left (:mod:`rlns.find_probe`): a minimum only a
+   probe reached is reported, and the run is not saturated;
 5. reports the optima: ``keep="global"`` (default) those within ``accuracy * spread`` (or
    ``atol``) of the best value found; ``keep="all"`` every distinct local minimum found
    (with ``polish=True``, only those L-BFGS-B converged on). ``is_global`` marks which are
@@ -54,6 +56,7 @@ from scipy.optimize import OptimizeResult
 from rlns.errors import ConfigError
 from rlns.find_args import algorithm_of, budget_of, plural, seed_of
 from rlns.find_polish import polish_all
+from rlns.find_probe import probe, probe_rng
 from rlns.find_record import DISCOVERY_SHARE, SATURATION_SHARE, SPREAD_SAMPLE, Discovery, ScaledProblem, value_spread
 from rlns.find_search import search
 from rlns.niches import seed_merge
@@ -73,19 +76,21 @@ class OptimaResult(OptimizeResult):
 
     ``x`` (k, d) and ``fun`` (k,): the optima; ``is_global`` (k,): within the global
     threshold of the best; ``saturated``: no reported minimum appeared in the last
-    ``SATURATION_SHARE`` of the algorithm's evaluations (else more may exist: raise
-    ``max_evaluations``); ``unpolished``: starts the polishing reserve could not pay for
-    (kept unconfirmed; more minima may exist); ``nfev`` evaluations used (spread sample, algorithm and
-    polishing), ``nit`` iterations of the algorithm (over its ``runs``), ``nonfinite``
-    evaluations that gave
-    NaN or inf (counted as +inf); ``success`` (minima reported, saturated and no start
-    unpolished) and
+    ``SATURATION_SHARE`` of the algorithm's evaluations and none was reached only by the
+    probes (else more may exist: raise ``max_evaluations``); ``unpolished``: starts the
+    polishing reserve could not pay for (kept unconfirmed; more minima may exist);
+    ``probes``: descents from uniform points run after polishing, ``probe_found``: reported
+    minima only they reached (then not saturated); ``nfev`` evaluations used (spread
+    sample, algorithm, polishing and probes), ``nit`` iterations of the algorithm (over its
+    ``runs``), ``nonfinite`` evaluations that gave NaN or inf (counted as +inf);
+    ``success`` (minima reported, saturated and no start unpolished) and
     ``message``; ``threshold``: global means ``fun <= fun[0] + threshold``; ``population``
     (n, d) and ``population_fun`` (n,): the algorithm's final population; ``radius``,
     ``algorithm`` and ``seed`` as used.
     """
 
-    _order_keys = ["message", "success", "saturated", "unpolished", "x", "fun", "is_global", "nfev", "nit", "nonfinite"]
+    _order_keys = ["message", "success", "saturated", "unpolished", "probe_found", "x", "fun", "is_global", "nfev", "nit",
+                   "nonfinite"]
 
     def __repr__(self) -> str:
         shown = OptimizeResult({k: v for k, v in self.items() if k != "population_fun"})
@@ -221,19 +226,29 @@ def _run(problem, algo, budget, left, n, seed, polish, radius, callback, keep, a
     finite = np.isfinite(f)
     seeds = seed_merge(X[finite], f[finite], radius)
     X, f = X[finite][seeds], f[finite][seeds]
-    converged, unpolished = np.zeros(len(f), dtype=bool), 0
+    converged, unpolished, probes = np.zeros(len(f), dtype=bool), 0, 0
+    from_probe = np.zeros(len(f), dtype=bool)
     if polish and len(f):
         objective = Objective(scaled, budget - scaled.evaluations)
         X, f, converged, unpolished = polish_all(objective, X, f)
         order = seed_merge(X, f, radius)
         X, f, converged = X[order], f[order], converged[order]
+        probe_X, probe_f, probes = probe(objective, X, radius, probe_rng(seed))
+        from_probe = np.r_[np.zeros(len(f), dtype=bool), np.ones(len(probe_f), dtype=bool)]
+        X, f = np.vstack([X, probe_X]), np.concatenate([f, probe_f])
+        converged = np.r_[converged, np.ones(len(probe_f), dtype=bool)]
+        order = seed_merge(X, f, radius)
+        X, f, converged, from_probe = X[order], f[order], converged[order], from_probe[order]
     f = scaled.unscaled(f)
     threshold = atol if atol is not None else accuracy * spread
     is_global = f <= f.min(initial=np.inf) + threshold
     chosen = is_global if keep == "global" else (converged if polish else np.ones(len(f), dtype=bool))
-    X, f, is_global = X[chosen], f[chosen], is_global[chosen]
+    X, f, is_global, from_probe = X[chosen], f[chosen], is_global[chosen], from_probe[chosen]
     found_tol = max(threshold, DISCOVERY_SHARE * spread) * scaled.factor
-    saturated = discovery.saturated(X, f * scaled.factor, radius, found_tol)
+    searched = ~from_probe  # the search's own record judges the minima it led to
+    late = not discovery.saturated(X[searched], f[searched] * scaled.factor, radius, found_tol) and searched.any()
+    probe_found = int(from_probe.sum())
+    saturated = bool(len(f)) and not late and not probe_found
     nfev = scaled.evaluations
     return OptimaResult(
         x=X,
@@ -241,12 +256,15 @@ def _run(problem, algo, budget, left, n, seed, polish, radius, callback, keep, a
         is_global=is_global,
         saturated=saturated,
         unpolished=int(unpolished),
+        probes=int(probes),
+        probe_found=probe_found,
         nfev=int(nfev),
         nit=int(run.iterations),
         runs=int(run.runs),
         nonfinite=int(nfev - scaled.finite),
         success=bool(len(f) and saturated and not unpolished),
-        message=_message(keep, f, is_global, saturated, unpolished, stopped, nfev, budget, scaled.finite, discovery.used()),
+        message=_message(keep, f, is_global, late, probe_found, probes, unpolished, stopped, nfev, budget, scaled.finite,
+                         discovery.used()),
         threshold=float(threshold),
         population=np.asarray(run.state.X, dtype=float),
         population_fun=scaled.unscaled(run.state.f),
@@ -256,7 +274,7 @@ def _run(problem, algo, budget, left, n, seed, polish, radius, callback, keep, a
     )
 
 
-def _message(keep, f, is_global, saturated, unpolished, stopped, nfev, budget, finite, used) -> str:
+def _message(keep, f, is_global, late, probe_found, probes, unpolished, stopped, nfev, budget, finite, used) -> str:
     """What the run did, every branch true (tests/test_find_trust.py checks each)."""
     if finite == 0:
         text = f"no finite value found in {nfev} evaluations (all {nfev} non-finite)"
@@ -271,10 +289,16 @@ def _message(keep, f, is_global, saturated, unpolished, stopped, nfev, budget, f
         else:
             found = f"{plural(len(f), 'distinct minimum', 'distinct minima')} ({int(is_global.sum())} global)"
         text = f"{found} found in {nfev} of {budget} evaluations"
-        if not saturated:
+        if late:
             text += (
                 f"; not saturated: a minimum first appeared in the last {SATURATION_SHARE:.0%} of the search's "
                 f"{used} evaluations, so more may exist" + ("" if stopped else ": raise max_evaluations")
+            )
+        if probe_found:
+            text += (
+                f"; not saturated: {plural(probe_found, 'minimum was', 'minima were')} found only by the "
+                f"{plural(probes, 'random probe')} after the search, so more may exist"
+                + ("" if stopped else ": raise max_evaluations")
             )
         if unpolished:
             text += (

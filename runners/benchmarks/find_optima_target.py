@@ -174,13 +174,13 @@ def measure(case: Case, seeds=SEEDS) -> list[dict]:
         start = time.process_time()
         res = find_optima(case.fun, case.bounds, vectorized=True, keep=case.keep, seed=seed)
         rows.append({"seed": seed, "found": found(case, res), "known": len(case.minima), "success": bool(res.success),
-                     "saturated": bool(res.saturated), "unpolished": int(res.unpolished), "nfev": int(res.nfev), "cpu_s": time.process_time() - start})
+                     "saturated": bool(res.saturated), "unpolished": int(res.unpolished), "probe_found": int(res.probe_found), "nfev": int(res.nfev), "cpu_s": time.process_time() - start})
     return rows
 
 
 def table(results: dict[str, tuple[Case, list[dict]]]) -> str:
-    lines = ["| function | d | keep | known | found (min-max) | runs >= 95 % | saturated | starts unpolished | success | success below 95 % | nfev (mean) | CPU s / run |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| function | d | keep | known | found (min-max) | runs >= 95 % | saturated | probes found more | starts unpolished | success | success below 95 % | nfev (mean) | CPU s / run |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, (case, rows) in results.items():
         f = [r["found"] for r in rows]
         ok = [r["found"] >= TARGET * r["known"] for r in rows]
@@ -188,7 +188,7 @@ def table(results: dict[str, tuple[Case, list[dict]]]) -> str:
         bad = sum(s and not o for s, o in zip(succ, ok))
         lines.append(f"| {name} | {case.minima.shape[1]} | {case.keep} | {len(case.minima)} | {min(f)}-{max(f)} | "
                      f"{sum(ok)}/{len(rows)} | {sum(r['saturated'] for r in rows)}/{len(rows)} | "
-                     f"{sum(r['unpolished'] > 0 for r in rows)}/{len(rows)} | {sum(succ)}/{len(rows)} | **{bad}** | {np.mean([r['nfev'] for r in rows]):.0f} | "
+                     f"{sum(r['probe_found'] > 0 for r in rows)}/{len(rows)} | {sum(r['unpolished'] > 0 for r in rows)}/{len(rows)} | {sum(succ)}/{len(rows)} | **{bad}** | {np.mean([r['nfev'] for r in rows]):.0f} | "
                      f"{np.mean([r['cpu_s'] for r in rows]):.2f} |")
     return "\n".join(lines)
 
