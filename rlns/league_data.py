@@ -171,8 +171,9 @@ def _package_file(name: str):
 
 
 def shipped_runs() -> pd.DataFrame:
-    """rlns's own league runs shipped with the package (kind ``rlns``); empty until the
-    50-run league is rerun and exported (``rlns-league export-runs``, docs/cec2013.md)."""
+    """rlns's own league runs shipped with the package (kind ``rlns``): the entries rerun at
+    50 runs and exported (``rlns-league export-runs``, docs/cec2013.md); empty without the
+    file."""
     path = _package_file(SHIPPED_RUNS)
     if not path.is_file():
         return pd.DataFrame(columns=RUN_COLUMNS)

@@ -8,6 +8,7 @@ from __future__ import annotations
 import gzip
 import io
 import math
+import re
 
 import numpy as np
 import pandas as pd
@@ -255,10 +256,15 @@ def test_export_runs_writes_the_compact_table_the_package_reads(user_results, tm
     assert set(runs["entry"]) == {"cde", "random_search"} and not set(cells["entry"]) & {"cde", "random_search"}
 
 
-def test_shipped_league_without_runs_has_no_tests_and_all_rlns_entries(cec2013_data_dir, tmp_path):
+def test_shipped_league_has_every_rlns_entry_its_shipped_runs_first_and_no_tests(cec2013_data_dir, tmp_path):
     assert league.main(["--shipped", "--output", str(tmp_path), "--no-figure"]) == 0
     text = (tmp_path / "cec2013.md").read_text()
     assert "Run-by-run tests" not in text and "| ssa_rlns_hv | **rlns** |" in text and not (tmp_path / "cec2013_tests.csv").exists()
+    shipped = set(league_data.shipped_runs()["entry"])
+    assert {"cde", "ssa", "random_search"} <= shipped  # the 50-run league's per-run counts (rlns/data/league_runs.csv.gz)
+    for entry in shipped:  # an entry with shipped runs is read from them, not from its former cells
+        row = re.search(rf"^\| \d+ \| {entry} \| \*\*rlns\*\* \|.*$", text, flags=re.M).group(0)
+        assert row.endswith("| 50 |  | rlns/data/league_runs.csv.gz |")
 
 
 # --- bad input: one line, exit 2 or 1, nothing written ------------------------------------
