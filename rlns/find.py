@@ -237,7 +237,9 @@ def _run(problem, algo, budget, left, n, seed, polish, radius, callback, keep, a
         from_probe = np.r_[np.zeros(len(f), dtype=bool), np.ones(len(probe_f), dtype=bool)]
         X, f = np.vstack([X, probe_X]), np.concatenate([f, probe_f])
         converged = np.r_[converged, np.ones(len(probe_f), dtype=bool)]
-        order = seed_merge(X, f, radius)
+        # probe minima lie farther than radius from every answer and from each other, so
+        # nothing merges: the answers and the probes' minima are only put best first
+        order = np.argsort(f, kind="stable")
         X, f, converged, from_probe = X[order], f[order], converged[order], from_probe[order]
     f = scaled.unscaled(f)
     threshold = atol if atol is not None else accuracy * spread
@@ -263,8 +265,9 @@ def _run(problem, algo, budget, left, n, seed, polish, radius, callback, keep, a
         runs=int(run.runs),
         nonfinite=int(nfev - scaled.finite),
         success=bool(len(f) and saturated and not unpolished),
-        message=_message(keep, f, is_global, late, probe_found, probes, unpolished, stopped, nfev, budget, scaled.finite,
-                         discovery.used()),
+        message=_message(keep=keep, f=f, is_global=is_global, late=late, probe_found=probe_found, probes=probes,
+                         unpolished=unpolished, stopped=stopped, nfev=nfev, budget=budget, finite=scaled.finite,
+                         used=discovery.used()),
         threshold=float(threshold),
         population=np.asarray(run.state.X, dtype=float),
         population_fun=scaled.unscaled(run.state.f),
@@ -274,7 +277,7 @@ def _run(problem, algo, budget, left, n, seed, polish, radius, callback, keep, a
     )
 
 
-def _message(keep, f, is_global, late, probe_found, probes, unpolished, stopped, nfev, budget, finite, used) -> str:
+def _message(*, keep, f, is_global, late, probe_found, probes, unpolished, stopped, nfev, budget, finite, used) -> str:
     """What the run did, every branch true (tests/test_find_trust.py checks each)."""
     if finite == 0:
         text = f"no finite value found in {nfev} evaluations (all {nfev} non-finite)"

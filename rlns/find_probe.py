@@ -35,7 +35,9 @@ def probe(objective: Objective, X: np.ndarray, radius: float, rng: np.random.Gen
     """Descents from up to ``probes`` uniform points while the budget pays for one (a
     value and two gradients). Returns the converged minima farther than ``radius`` from
     every row of ``X`` and from each other (points, values) and the number of probes
-    run."""
+    run. A probe within ``radius`` of a known point is that point's basin whichever is
+    lower (unlike :func:`rlns.niches.seed_merge`, where the better point absorbs): the
+    probes add minima, they never replace an answer."""
     problem = objective.problem
     per_call = 2 * problem.dim + 1
     new_X, new_f, run = [], [], 0
