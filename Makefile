@@ -19,7 +19,9 @@ endif
 
 .PHONY: install test bench run reproduce-tables league baseline clean
 
-EXTRAS ?= test
+# every extra by default (as .ci/run): the launcher tests (Ray, Slurm) run, none is skipped;
+# EXTRAS=test installs the lean set (those two test files then skip, saying why)
+EXTRAS ?= test,ray,slurm
 install:
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --upgrade pip
