@@ -92,11 +92,11 @@ def cec2013_reference(cec2013_data_dir):
 
 def require_extra(module: str, extra: str):
     """Import ``module`` from an optional extra: skip with the reason where the extra is
-    absent on a developer machine, fail under CI, whose .ci/run installs every extra."""
+    absent (a lean `make install EXTRAS=test`), fail under CI, whose .ci/run installs every extra."""
     try:
         return __import__(module, fromlist=["_"])
     except ImportError:
-        reason = f"{module} is missing: pip install -e '.[{extra}]' (.ci/run installs it)"
+        reason = f"{module} is missing: pip install -e '.[{extra}]' (make install and .ci/run install it)"
         if os.environ.get("CI"):
             pytest.fail(reason, pytrace=False)
         pytest.skip(reason, allow_module_level=True)
