@@ -22,7 +22,11 @@ def _pids(jobs=4, workers=2):
 def test_consecutive_cells_reuse_the_workers(monkeypatch):
     first = _pids()
     assert os.getpid() not in first
-    assert _pids() <= first  # the second cell ran in the same processes
+    pool = executors._POOL["pool"]
+    second = _pids()
+    # the second cell ran in the same pool, on its (at most 2) workers; the pool starts its
+    # workers on demand, so under load one worker may have run every job of the first cell
+    assert executors._POOL["pool"] is pool and first | second <= set(pool._processes) and len(pool._processes) <= 2
     monkeypatch.setenv("RLNS_TEST_POOL_KEY", "changed")  # workers read the environment once
     assert not (_pids() & first)
     executors._close_pool()
