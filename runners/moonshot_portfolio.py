@@ -18,6 +18,7 @@ import time
 import numpy as np
 
 from rlns.catalogue import get_algorithm
+from rlns.config import Budget, resolve_budget
 from rlns.metrics import cec2013_count
 from rlns.optimize import minimize
 from rlns.problems.cec2013 import ACCURACY_LEVELS, make
@@ -33,7 +34,7 @@ def peak_ratio(X: np.ndarray, f: np.ndarray, problem) -> float:
 
 def run_member(name: str, problem, seed: int, budget: int):
     algorithm = get_algorithm(name)
-    population = max(algorithm.min_population(), budget // 400)  # the suite rule of +experiment=cec2013
+    population = resolve_budget(Budget(population=None, evaluations=budget), algorithm, problem).population  # as +experiment=cec2013
     return minimize(algorithm, problem, population=population, seed=seed, max_evaluations=budget)
 
 
