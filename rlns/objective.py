@@ -52,3 +52,31 @@ class Objective:
             f = np.where(bad, np.inf, f)
         self.evaluations += len(X)
         return f
+
+
+
+class Share(Objective):
+    """A part of a run's budget for one member of a composite method (:mod:`rlns.algorithms.relay`).
+
+    It evaluates through the run's objective (every evaluation counts there too, non-finite
+    values included) under the same truncation rule, at ``max_evaluations`` of its own or at
+    the run's budget, whichever comes first.
+    """
+
+    def __init__(self, run: Objective, max_evaluations: int):
+        super().__init__(run.problem, max_evaluations)
+        self.run = run
+
+    @property
+    def remaining(self) -> int:
+        own = super().remaining
+        return own if self.run.remaining is None else min(own, self.run.remaining)
+
+    @property
+    def exhausted(self) -> bool:
+        return self.remaining <= 0
+
+    def _values(self, X: np.ndarray) -> np.ndarray:
+        f = self.run._values(X)
+        self.evaluations += len(X)
+        return f

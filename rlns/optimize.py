@@ -50,6 +50,8 @@ def check_budget(algorithm: Algorithm, population: int, iterations: int | None, 
         )
     if iterations is None and max_evaluations is None:
         raise ConfigError("budget.iterations", "give budget.iterations, budget.evaluations or both (both are null)")
+    if max_evaluations is None and algorithm.needs_evaluations:
+        raise ConfigError("budget.evaluations", f"{algorithm.name} divides an evaluation budget between its parts: set it (got null)")
     if max_evaluations is not None and max_evaluations < population:
         raise ConfigError(
             "budget.evaluations",

@@ -19,7 +19,7 @@ ALGORITHMS = catalogue.names("algorithm")
 
 def _algorithm(name: str):
     with initialize_config_dir(config_dir=str(catalogue.CONF_DIR), version_base="1.3"):
-        cfg = compose("config", overrides=[f"algorithm={name}", "problem=himmelblau", "budget.population=60"])
+        cfg = compose("config", overrides=[f"algorithm={name}", "problem=himmelblau", "budget.population=60", "budget.evaluations=100000"])
     return validate(cfg).algorithm
 
 
@@ -59,6 +59,10 @@ def test_every_algorithm_stays_within_and_uses_its_budget(name):
 @pytest.mark.parametrize("name", ALGORITHMS)
 def test_iterations_first_when_they_come_before_the_budget(name):
     algorithm = _algorithm(name)
+    if algorithm.needs_evaluations:  # it divides the budget: refused without one, before any work
+        with pytest.raises(ConfigError, match="budget.evaluations"):
+            minimize(algorithm, get_problem("himmelblau"), population=60, seed=3, iterations=4)
+        return
     plain = minimize(algorithm, get_problem("himmelblau"), population=60, seed=3, iterations=4)
     both = minimize(algorithm, get_problem("himmelblau"), population=60, seed=3, iterations=4, max_evaluations=10**6)
     assert both.iterations == plain.iterations == 4 and both.evaluations == plain.evaluations

@@ -64,15 +64,18 @@ def test_every_algorithm_in_conf_builds_with_its_params_defaults_and_runs(name):
     assert algorithm.params == cls.Params(**own_values("algorithm", name))  # composed = dataclass defaults
     assert all(f.metadata.get("doc") for f in dataclasses.fields(cls.Params)), "every parameter says what it is"
     n = max(algorithm.min_population(), 20)
-    result = minimize(algorithm, problem, population=n, iterations=3, seed=0)
+    budget = 50 * n if algorithm.needs_evaluations else None  # a method dividing an evaluation budget gets one
+    result = minimize(algorithm, problem, population=n, iterations=3, max_evaluations=budget, seed=0)
     assert np.all((result.X >= problem.lower) & (result.X <= problem.upper)) and result.evaluations >= n
 
 
 @pytest.mark.parametrize("name", ALGORITHMS)
 def test_every_algorithm_gives_the_same_run_for_the_same_seed_and_another_for_another(name):
     problem = catalogue.get_problem("himmelblau")
-    n = max(catalogue.get_algorithm(name).min_population(), 20)
-    a, b, c = (minimize(catalogue.get_algorithm(name), problem, population=n, iterations=10, seed=s) for s in (3, 3, 4))
+    algorithm = catalogue.get_algorithm(name)
+    n = max(algorithm.min_population(), 20)
+    budget = 50 * n if algorithm.needs_evaluations else None
+    a, b, c = (minimize(catalogue.get_algorithm(name), problem, population=n, iterations=10, max_evaluations=budget, seed=s) for s in (3, 3, 4))
     for x, y in ((a.X, b.X), (a.f, b.f), (a.state.X, b.state.X), (a.history["best"], b.history["best"])):
         np.testing.assert_array_equal(x, y)  # the answer, the population and the trajectory
     assert a.evaluations == b.evaluations

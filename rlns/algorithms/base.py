@@ -50,6 +50,7 @@ class Algorithm(abc.ABC):
 
     name: ClassVar[str]  # = its config's name, conf/algorithm/<name>.yaml
     label: ClassVar[str | None] = None  # how tables name it (the paper's name); None = name
+    needs_evaluations: ClassVar[bool] = False  # True: a run must have an evaluation budget (budget.evaluations)
     Params: ClassVar[type]
 
     def __init__(self, **params: Any):

@@ -88,9 +88,18 @@ class RSCMSAESII(Algorithm):
             return state.archive.X, state.archive.f
         return state.sub.best_X[None, :], np.array([state.sub.best_f])
 
-    def init(self, task: Task) -> ESIIState:
+    def init(self, task: Task, known: tuple[np.ndarray, np.ndarray] | None = None) -> ESIIState:
+        """The first generation of the first restart. ``known`` (positions, values): minima an
+        earlier search found (:mod:`rlns.algorithms.relay`); the global ones among them (within
+        ``tolerance`` of their best) enter the archive with the default taboo distance, as if
+        earlier restarts had archived them, so that the restarts avoid their basins."""
         d = task.problem.dim
         state = ESIIState(X=np.empty((0, d)), f=np.empty(0), archive=taboo.Archive.empty(d), radius=0.5 * np.sqrt(d))
+        if known is not None and len(known[1]):
+            X, f = np.asarray(known[0], dtype=float), np.asarray(known[1], dtype=float)
+            state.best = float(f.min())
+            glob = f - self.params.tolerance < state.best
+            state.archive = taboo.Archive(X[glob], f[glob], np.full(int(glob.sum()), state.default_delta))
         return self.step(task, state)
 
     def step(self, task: Task, state: ESIIState) -> ESIIState:
