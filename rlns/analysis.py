@@ -110,7 +110,7 @@ def cell_criteria(g: pd.DataFrame) -> dict[str, float]:
     return out
 
 
-def _parameters(config: str) -> dict[str, object]:
+def run_parameters(config: str) -> dict[str, object]:
     """A run's config flattened to dotted keys (``algorithm.t_q2``), without the seed."""
     flat = {}
 
@@ -135,7 +135,7 @@ def summarize_cells(runs: pd.DataFrame) -> pd.DataFrame:
     runs = runs.assign(instance=runs["instance"].map(instance_identity))
     out, params = [], []
     for (experiment, problem, algorithm, cfg, instance), g in runs.groupby([*CELL, "instance"], sort=False):
-        params.append(_parameters(g["config"].iloc[0]) if "config" in g else {})
+        params.append(run_parameters(g["config"].iloc[0]) if "config" in g else {})
         out.append(
             {
                 "experiment": experiment,
