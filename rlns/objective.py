@@ -32,7 +32,8 @@ class Objective:
 
     @property
     def exhausted(self) -> bool:
-        return self.max_evaluations is not None and self.evaluations >= self.max_evaluations
+        remaining = self.remaining
+        return remaining is not None and remaining <= 0
 
     def __call__(self, X: np.ndarray) -> np.ndarray:
         n = len(X)
@@ -71,10 +72,6 @@ class Share(Objective):
     def remaining(self) -> int:
         own = super().remaining
         return own if self.run.remaining is None else min(own, self.run.remaining)
-
-    @property
-    def exhausted(self) -> bool:
-        return self.remaining <= 0
 
     def _values(self, X: np.ndarray) -> np.ndarray:
         f = self.run._values(X)
