@@ -6,8 +6,9 @@ problem on its data and checks its optima).
     python -m runners.profile_league --algorithms cde,clpso --functions 1,17,20 --seeds 2
 
 Runs in this process, one worker, the ``+experiment=cec2013`` protocol (population rule,
-MaxFEs). CPU time of this process (``time.process_time``); the evaluation share is timed
-around every ``problem.evaluate`` call. ``--cprofile N`` also prints the N costliest
+MaxFEs), with the compiled kernels warmed as ``rlns-run`` warms them. CPU time of this
+process (``time.process_time``); the evaluation share is timed around every
+``problem.evaluate`` call. ``--cprofile N`` also prints the N costliest
 functions of the runs (by own time). Prints one line per entry; writes nothing.
 """
 
@@ -24,6 +25,7 @@ from rlns import catalogue
 from rlns.config import validate
 from rlns.optimize import minimize
 from rlns.run_cli import CONF_DIR
+from rlns.warmup import warm_up
 from runners.benchmarks.algorithms import Timed
 
 
@@ -32,6 +34,7 @@ def profile_entry(algorithm: str, function: int, seeds: int, profiler: cProfile.
     cfg = compose("config", overrides=["+experiment=cec2013", f"algorithm={algorithm}", f"problem.function={function}"])
     v = validate(cfg)
     algo, problem = catalogue.build({"algorithm": v.algorithm_cfg, "problem": v.problem_cfg})
+    warm_up(algo)  # the compiled kernels, as rlns-run takes them (else HillVallEA's numpy path)
     setup = time.process_time() - cpu
     timed = Timed(problem, clock=time.process_time)  # CPU time spent evaluating
     run_cpu = 0.0

@@ -1,7 +1,7 @@
 """RS-CMSA-ES / RS-CMSA-ESII fidelity: per-function peak ratio of our runs beside the published.
 
 Reads the run files of ``+experiment=cec2013`` under a results folder (any code version: the
-speed changes are bit-identical, runners/benchmarks/rs_cmsa_identity.py) and prints a markdown
+speed changes are bit-identical, runners/benchmarks/identity.py) and prints a markdown
 table: per function, each algorithm's PR (the mean over runs and the five accuracy levels of
 found / optima), its number of runs, and RS-CMSA-ESII's published PR
 (``competition/2020/RS-CMSA-ESII_PR.dat``, 50 runs, mean of the five levels).

@@ -1,6 +1,6 @@
 """The compiled HillVallEA kernels give the numbers of the numpy formulation they replaced,
 bit for bit (rlns/algorithms/hillvallea_kernels.py), and so does the numpy path a process
-takes until it compiles them (rlns/algorithms/hillvallea_numpy.py, hillvallea_path.py):
+takes until it compiles them (rlns/algorithms/hillvallea_numpy.py, kernel_path.py):
 every test below runs on both paths (the ``path`` fixture).
 
 The reference below is the array formulation AMaLGaM-Univariate had before the kernels
@@ -16,10 +16,11 @@ import warnings
 
 import numpy as np
 import pytest
+from scipy.spatial import cKDTree
 
 from rlns import find_optima
 from rlns.algorithms import hillvallea_kernels as kernels
-from rlns.algorithms import hillvallea_path
+from rlns.algorithms import hillvallea_numpy, kernel_path
 from rlns.algorithms import hillvalley as hv
 from rlns.algorithms.amalgam import (
     AMS_STEPS, DELTA_AMS, ETA_DEC, FITNESS_STD_TOL, MULTIPLIER_TOL, PARAM_STD_TOL, TAU, THETA_SDR, AMaLGaMUnivariate,
@@ -103,12 +104,12 @@ class NumpyAMaLGaM(AMaLGaMUnivariate):
 def path(request):
     """Run the test on the compiled kernels, then on the numpy formulation."""
     if request.param == "compiled":
-        hillvallea_path.use_compiled()
+        kernel_path.use_compiled()
     else:
-        hillvallea_path.use_numpy()
-    assert hillvallea_path.kernels() is (kernels if request.param == "compiled" else hillvallea_path.hillvallea_numpy)
+        kernel_path.use_numpy()
+    assert kernel_path.kernels() is (kernels if request.param == "compiled" else kernel_path.hillvallea_numpy)
     yield request.param
-    hillvallea_path.use_numpy()  # a process's default: nothing compiled
+    kernel_path.use_numpy()  # a process's default: nothing compiled
 
 
 STATE = ("mean", "var", "mult", "nis", "best_X", "best_f", "generation", "sel_X", "sel_f", "converged")
@@ -157,21 +158,45 @@ def test_add_reduce_sums_in_numpys_order(n):
     assert all(kernels.add_reduce(S1[r, :, 0], True) == S1.sum(axis=1)[r, 0] for r in range(2))  # d == 1: pairwise again
 
 
-@pytest.mark.parametrize("dim", [1, 3, 10])
-@pytest.mark.parametrize("dense_up_to", [0, 10**6])  # the k-d tree's path, the compiled every-gap loop
+def _greedy(X, n, first):
+    """Farthest-point selection updating every gap every step; ties: the first row."""
+    chosen = [first]
+    gap = ((X - X[first]) ** 2).sum(axis=1)
+    for _ in range(n - 1):
+        chosen.append(int(np.argmax(gap)))
+        gap = np.minimum(gap, ((X - X[chosen[-1]]) ** 2).sum(axis=1))
+    return np.array(chosen)
+
+
+@pytest.mark.parametrize("d", [1, 2, 7, 8, 9, 15, 16, 17, 20, 33, 128, 129, 300])
+def test_block_distances_sum_in_numpys_order(d):
+    """The farthest-point kernel's SIMD-lane distances are numpy's row sums, bit for bit."""
+    rng = np.random.default_rng(d)
+    Y = rng.standard_normal((300, d)) * 10.0 ** rng.integers(-6, 6, (300, d))  # magnitudes where the order shows
+    p = Y[7].copy()
+    YT = np.ascontiguousarray(Y.T)
+    res = np.empty(128)
+    for start, end in ((0, 128), (128, 256), (256, 300)):
+        kernels._block_distances(YT, p, start, end, np.empty((8, 128)), res)
+        assert np.array_equal(res[: end - start], ((Y[start:end] - p) ** 2).sum(axis=1))
+
+
+@pytest.mark.parametrize("dim", [1, 3, 10, 20])
+@pytest.mark.parametrize("dense_up_to", [0, 10**6])  # the numpy path's ball queries, its every-gap loop
 def test_farthest_subset_matches_the_plain_greedy_selection(dim, dense_up_to, monkeypatch, path):
-    monkeypatch.setattr(hv, "FARTHEST_DENSE_POINTS", dense_up_to)
+    """Either path (the compiled blocks with bounding boxes, or numpy's two loops) takes the
+    points of updating every gap every step: 1 500 uniform points (blocks of 128 and a
+    partial last one), and a lattice in leaf order, whose many equal gaps need the first."""
+    monkeypatch.setattr(hillvallea_numpy, "FARTHEST_DENSE_POINTS", dense_up_to)
     X = np.random.default_rng(5).random((1500, dim))
-
-    def plain(X, n, rng):
-        chosen = [int(np.argmax(X[:, rng.integers(X.shape[1])]))]
-        gap = ((X - X[chosen[0]]) ** 2).sum(axis=1)
-        for _ in range(n - 1):
-            chosen.append(int(np.argmax(gap)))
-            gap = np.minimum(gap, ((X - X[chosen[-1]]) ** 2).sum(axis=1))
-        return np.array(chosen)
-
-    assert np.array_equal(hv.farthest_subset(X, 700, np.random.default_rng(1)), plain(X, 700, np.random.default_rng(1)))
+    first = int(np.argmax(X[:, np.random.default_rng(1).integers(dim)]))
+    assert np.array_equal(hv.farthest_subset(X, 700, np.random.default_rng(1)), _greedy(X, 700, first))
+    side, spanned = {1: (900, 1), 3: (10, 3), 10: (2, 10), 20: (2, 10)}[dim]
+    L = np.array(np.meshgrid(*[np.arange(side)] * spanned, indexing="ij"), dtype=float).reshape(spanned, -1).T
+    L = np.hstack([L, np.zeros((len(L), dim - spanned))])[np.random.default_rng(2).permutation(len(L))]
+    Y = L[cKDTree(L).indices]
+    n = len(Y) // 2
+    assert np.array_equal(kernel_path.kernels().farthest_points(Y, n, 0), _greedy(Y, n, 0))
 
 
 def _himmelblau(X):
@@ -182,11 +207,11 @@ def _himmelblau(X):
 def test_find_optima_gives_the_same_answer_on_both_paths(fun, bounds):
     """A whole default run (HillVallEA's restarts, re-runs, polishing) on each path."""
     answers = []
-    for use in (hillvallea_path.use_numpy, hillvallea_path.use_compiled):
+    for use in (kernel_path.use_numpy, kernel_path.use_compiled):
         use()
         res = find_optima(fun, bounds, vectorized=True, seed=3)
         answers.append((res.x, res.fun, res.nfev, res.nit, res.message))
-    hillvallea_path.use_numpy()
+    kernel_path.use_numpy()
     (x0, f0, *rest0), (x1, f1, *rest1) = answers
     assert np.array_equal(x0, x1) and np.array_equal(f0, f1) and rest0 == rest1
 

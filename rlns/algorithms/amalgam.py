@@ -22,7 +22,7 @@ Population size ``max(floor(2 / tau + 1), 10 sqrt(d))`` ([AM13], univariate).
 All searches of one batch share one sample size; every generation of every active search
 is one evaluation call. The arithmetic of a generation after the first runs in compiled
 loops (:mod:`rlns.algorithms.hillvallea_kernels`) once compiled, else in their array form,
-bit-identical (:mod:`rlns.algorithms.hillvallea_path`).
+bit-identical (:mod:`rlns.algorithms.kernel_path`).
 """
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ import dataclasses
 
 import numpy as np
 
-from rlns.algorithms.hillvallea_path import kernels
+from rlns.algorithms.kernel_path import kernels
 from rlns.problems.base import Problem
 
 TAU = 0.35

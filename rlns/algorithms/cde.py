@@ -24,6 +24,9 @@ One iteration (one generation, ``n`` evaluations) is NCDE Steps 1-2:
 
 The neighbourhoods and the first crowding round share one ``cKDTree`` of the population;
 each further crowding round rebuilds it on the updated population (n log n, no n x n).
+Once the compiled kernels are taken (``rlns-run`` warms them), a round's nearest
+individuals come from a compiled all-pairs loop instead, the tree answering only (near)
+ties, so the answers are the tree's (:func:`nearest_individuals`).
 """
 
 from __future__ import annotations
@@ -34,6 +37,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from rlns.algorithms.base import Algorithm, State, Task, clip_to_bounds
+from rlns.algorithms.kernel_path import crowding_kernels
 from rlns.errors import ConfigError
 from rlns.params import in_range, param
 
@@ -152,10 +156,10 @@ def binomial_crossover(X: np.ndarray, V: np.ndarray, crossover_rate: float, rng:
     return np.where(take, V, X)
 
 
-def crowding_replace(tree: cKDTree, X: np.ndarray, f: np.ndarray, U: np.ndarray, fu: np.ndarray, rounds: int = 1):
+def crowding_replace(tree: cKDTree | None, X: np.ndarray, f: np.ndarray, U: np.ndarray, fu: np.ndarray, rounds: int = 1):
     """(NC4) crowding (NCDE Step 2): each trial competes with its nearest individual of ``X``.
 
-    ``tree`` indexes ``X``. A trial replaces its nearest individual when strictly fitter
+    ``tree`` indexes ``X`` (None: built if needed). A trial replaces its nearest individual when strictly fitter
     (``fu < f``). In each round, the trials nearest the same individual are resolved best
     first (the lowest trial index on equal values): only that one competes. The others --
     tie losers -- compete again in the next round against the updated population, where
@@ -166,9 +170,7 @@ def crowding_replace(tree: cKDTree, X: np.ndarray, f: np.ndarray, U: np.ndarray,
     X, f = X.copy(), f.copy()
     pending = np.arange(len(U))
     for round_ in range(rounds):
-        if round_:
-            tree = cKDTree(X)
-        _, nearest = tree.query(U[pending], k=1)
+        nearest = nearest_individuals(X, U[pending], tree if round_ == 0 else None)
         order = np.lexsort((fu[pending], nearest))  # by slot, then by value; stable on ties
         slot_sorted = nearest[order]
         first = np.r_[True, slot_sorted[1:] != slot_sorted[:-1]]
@@ -180,3 +182,17 @@ def crowding_replace(tree: cKDTree, X: np.ndarray, f: np.ndarray, U: np.ndarray,
         if not len(pending):
             break
     return X, f
+
+
+def nearest_individuals(X: np.ndarray, V: np.ndarray, tree: cKDTree | None = None) -> np.ndarray:
+    """The row of ``X`` nearest each row of ``V``, as ``cKDTree(X).query(V, k=1)`` answers
+    (``tree``: that tree, if built). Once the compiled kernels are taken
+    (:mod:`rlns.algorithms.kernel_path`), every pair is compared in a compiled loop and the
+    tree is asked only for the trials with a (near) tie (:mod:`rlns.algorithms.crowding_kernels`)."""
+    compiled = crowding_kernels()
+    if compiled is None:
+        return (tree or cKDTree(X)).query(V, k=1)[1]
+    nearest, clear = compiled.nearest_rows(X, V)
+    if not clear.all():
+        nearest[~clear] = (tree or cKDTree(X)).query(V[~clear], k=1)[1]
+    return nearest

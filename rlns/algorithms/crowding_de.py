@@ -24,7 +24,6 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from rlns.algorithms.base import Algorithm, State, Task, clip_to_bounds
 from rlns.algorithms.cde import DONORS, binomial_crossover, crowding_replace, mutate
@@ -66,7 +65,7 @@ class CrowdingDE(Algorithm):
         donors = population_donors(len(X), task.rng)
         U = binomial_crossover(X, mutate(X, donors, self.params.scale_factor), self.params.crossover_rate, task.rng)
         U = clip_to_bounds(U, task.problem)
-        X, f = crowding_replace(cKDTree(X), X, f, U, task.evaluate(U), self.params.crowding_rounds)
+        X, f = crowding_replace(None, X, f, U, task.evaluate(U), self.params.crowding_rounds)
         return State(X=X, f=f, iteration=state.iteration)
 
 

@@ -1,5 +1,5 @@
 """Compiled (numba) loops of HillVallEA's hot paths: one AMaLGaM-Univariate generation of
-many small searches, and the greedy farthest-point selection of a small sample.
+many small searches, and the greedy farthest-point selection of a sample.
 
 HillVallEA runs a handful of searches of 8-40 members each; as numpy array operations a
 generation is about a hundred calls of a microsecond each, more than the evaluations of
@@ -236,47 +236,110 @@ def select_and_adapt(
     return mean_f
 
 
+FARTHEST_BLOCK = 128  # rows per block of farthest_points (measured: runners/benchmarks/farthest.py)
+
+
 @jit
-def _lower_gaps(Y: np.ndarray, j: int, gap: np.ndarray, sq: np.ndarray, first: bool) -> None:
-    """``gap[i] = min(gap[i], ((Y[i] - Y[j]) ** 2).sum())`` for every row ``i`` (all set when
-    ``first``), each sum formed as numpy sums a row (pairwise; below 8 terms in turn)."""
-    m, d = Y.shape
-    if d < 8:
-        for i in range(m):
-            res = 0.0
+def _block_distances(YT: np.ndarray, p: np.ndarray, start: int, end: int, R: np.ndarray, res: np.ndarray) -> None:
+    """``res[:end - start]``: the squared distances to ``p`` of the columns ``start:end`` of
+    ``YT`` (d, m), each summed as numpy sums a row (below 8 terms in turn; up to 128, eight
+    interleaved partial sums, combined as a tree, then the remainder; beyond, halves). Up
+    to 128 terms the points are the inner loops, so they run in SIMD lanes: the same IEEE
+    operations in the same order, so the same sums."""
+    d, w = YT.shape[0], end - start
+    if d > PAIRWISE_BLOCK:
+        sq = np.empty(d)
+        for i in range(w):
             for c in range(d):
-                t = Y[i, c] - Y[j, c]
-                res += t * t
-            if first or res < gap[i]:
-                gap[i] = res
+                t = YT[c, start + i] - p[c]
+                sq[c] = t * t
+            res[i] = _pairwise(sq, 0, d)
         return
-    for i in range(m):
-        for c in range(d):
-            t = Y[i, c] - Y[j, c]
-            sq[c] = t * t
-        res = _pairwise(sq, 0, d)
-        if first or res < gap[i]:
-            gap[i] = res
+    if d < 8:
+        for i in range(w):
+            t = YT[0, start + i] - p[0]
+            res[i] = t * t
+        for c in range(1, d):
+            for i in range(w):
+                t = YT[c, start + i] - p[c]
+                res[i] += t * t
+        return
+    for c in range(8):
+        for i in range(w):
+            t = YT[c, start + i] - p[c]
+            R[c, i] = t * t
+    d8 = d - d % 8
+    for c in range(8, d8):
+        k = c % 8
+        for i in range(w):
+            t = YT[c, start + i] - p[c]
+            R[k, i] += t * t
+    for i in range(w):
+        res[i] = ((R[0, i] + R[1, i]) + (R[2, i] + R[3, i])) + ((R[4, i] + R[5, i]) + (R[6, i] + R[7, i]))
+    for c in range(d8, d):
+        for i in range(w):
+            t = YT[c, start + i] - p[c]
+            res[i] += t * t
 
 
 @jit
 def farthest_points(Y: np.ndarray, n: int, first: int) -> np.ndarray:
     """Greedy scattered subset of ``n`` rows of ``Y`` starting at row ``first``: each next
-    row is the first of the largest squared distances to the rows taken (every gap updated
-    per step)."""
-    gap = np.empty(Y.shape[0])
-    sq = np.empty(Y.shape[1])
+    row is the first of the largest squared distances to the rows taken (the gaps).
+
+    The rows, in a spatially coherent order (a k-d tree's leaves), are held in blocks of
+    ``FARTHEST_BLOCK`` with each block's bounding box and largest gap. A new row can lower
+    a gap only in a block whose box is nearer to it than the block's largest gap; the other
+    blocks are skipped (the box must be farther by a relative 1e-9, far above the rounding
+    of either sum), so the gaps are those of updating every row every step. The next row is
+    the first largest gap of the first block holding the largest: the first in row order."""
+    m, d = Y.shape
+    B = FARTHEST_BLOCK
+    YT = np.ascontiguousarray(Y.T)
+    nb = (m + B - 1) // B
+    lo, hi = np.empty((nb, d)), np.empty((nb, d))
+    gap, top = np.empty(m), np.empty(nb)
+    R, res = np.empty((8, B)), np.empty(B)
+    p = Y[first].copy()
+    for b in range(nb):
+        start, end = b * B, min(m, (b + 1) * B)
+        for c in range(d):
+            lo[b, c] = YT[c, start:end].min()
+            hi[b, c] = YT[c, start:end].max()
+        _block_distances(YT, p, start, end, R, res)
+        gap[start:end] = res[: end - start]
+        top[b] = gap[start:end].max()
     chosen = np.empty(n, np.int64)
-    _lower_gaps(Y, first, gap, sq, True)
     chosen[0] = first
     for step in range(1, n):
-        nxt = 0
-        for i in range(1, len(gap)):
+        best = 0
+        for b in range(1, nb):
+            if top[b] > top[best]:
+                best = b
+        nxt = best * B
+        for i in range(nxt + 1, min(m, (best + 1) * B)):
             if gap[i] > gap[nxt]:
                 nxt = i
         chosen[step] = nxt
-        if step < n - 1:
-            _lower_gaps(Y, nxt, gap, sq, False)
+        if step == n - 1:
+            break
+        p[:] = Y[nxt]
+        for b in range(nb):
+            reach = 0.0
+            for c in range(d):
+                t = max(lo[b, c] - p[c], p[c] - hi[b, c], 0.0)
+                reach += t * t
+            if reach > top[b] * (1.0 + 1e-9):
+                continue
+            start, end = b * B, min(m, (b + 1) * B)
+            _block_distances(YT, p, start, end, R, res)
+            lowered = False
+            for i in range(end - start):
+                if res[i] < gap[start + i]:
+                    gap[start + i] = res[i]
+                    lowered = True
+            if lowered:
+                top[b] = gap[start:end].max()
     return chosen
 
 

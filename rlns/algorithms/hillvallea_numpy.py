@@ -1,6 +1,6 @@
 """HillVallEA's hot loops as numpy array operations: the formulation the compiled kernels
 (:mod:`rlns.algorithms.hillvallea_kernels`) replaced, with their signatures, so a run that
-has not compiled them (:mod:`rlns.algorithms.hillvallea_path`) needs no compiler and gets
+has not compiled them (:mod:`rlns.algorithms.kernel_path`) needs no compiler and gets
 the very same numbers: the kernels reproduce these sums and comparisons bit for bit
 (tests/test_hillvallea_kernels.py runs both against the former class-based oracle).
 The rules and their sources are in :mod:`rlns.algorithms.amalgam` ([AM13]) and
@@ -11,6 +11,10 @@ The rules and their sources are in :mod:`rlns.algorithms.amalgam` ([AM13]) and
 from __future__ import annotations
 
 import numpy as np
+from scipy.spatial import cKDTree
+
+FARTHEST_BLOCK = 64  # rows per block of the ball-query selection's running maxima
+FARTHEST_DENSE_POINTS = 4096  # samples of at most this many rows update every gap each step (measured faster there)
 
 
 @np.errstate(all="ignore")
@@ -83,8 +87,13 @@ def select_and_adapt(
 
 def farthest_points(Y: np.ndarray, n: int, first: int) -> np.ndarray:
     """As :func:`rlns.algorithms.hillvallea_kernels.farthest_points`: greedy scattered
-    subset of ``n`` rows of ``Y`` from row ``first``, each next the first of the largest
-    squared distances to the rows taken."""
+    subset of ``n`` rows of ``Y`` (in a k-d tree's leaf order) from row ``first``, each next
+    the first of the largest squared distances to the rows taken. Every gap is updated per
+    step up to ``FARTHEST_DENSE_POINTS`` rows; beyond, only the rows a ball query returns (a
+    new row can only lower the gaps of rows within the current largest gap of it), and the
+    largest gap is found from per-block maxima."""
+    if len(Y) > FARTHEST_DENSE_POINTS:
+        return _farthest_tree(Y, n, first)
     gap = ((Y - Y[first]) ** 2).sum(axis=1)
     chosen = np.empty(n, np.int64)
     chosen[0] = first
@@ -92,4 +101,24 @@ def farthest_points(Y: np.ndarray, n: int, first: int) -> np.ndarray:
         chosen[step] = int(np.argmax(gap))
         if step < n - 1:
             np.minimum(gap, ((Y - Y[chosen[step]]) ** 2).sum(axis=1), out=gap)
+    return chosen
+
+
+def _farthest_tree(Y: np.ndarray, n: int, nxt: int) -> np.ndarray:
+    tree = cKDTree(Y)
+    B = FARTHEST_BLOCK
+    gap = np.full(-(-len(Y) // B) * B, -np.inf)
+    gap[: len(Y)] = ((Y - Y[nxt]) ** 2).sum(axis=1)
+    blocks = gap.reshape(-1, B)
+    top = blocks.max(axis=1)
+    chosen = np.empty(n, dtype=np.int64)
+    chosen[0] = nxt
+    for m in range(1, n):
+        b = int(np.argmax(top))
+        nxt = b * B + int(np.argmax(blocks[b]))
+        chosen[m] = nxt
+        near = np.asarray(tree.query_ball_point(Y[nxt], np.sqrt(gap[nxt]) * (1 + 1e-9), return_sorted=False), dtype=int)
+        gap[near] = np.minimum(gap[near], ((Y[near] - Y[nxt]) ** 2).sum(axis=1))
+        touched = np.unique(near // B)
+        top[touched] = blocks[touched].max(axis=1)
     return chosen

@@ -28,14 +28,12 @@ from collections.abc import Callable
 import numpy as np
 from scipy.spatial import cKDTree
 
-from rlns.algorithms.hillvallea_path import kernels
+from rlns.algorithms.kernel_path import kernels
 from rlns.problems.base import Problem
 
 Evaluate = Callable[[np.ndarray], np.ndarray]
 ARCHIVE_TRIALS = 5  # [HV18]: interior points of the archive's duplicate test
 REJECTION = 0.9  # [HV19]: probability that a sample inside an explored cluster is redrawn
-FARTHEST_BLOCK = 64  # points per block of the farthest-point search's running maxima
-FARTHEST_DENSE_POINTS = 4096  # samples of at most this many points take the every-gap loop (compiled: faster there, measured)
 RESOLUTION = 16  # an interior point is worse only beyond 16 ulps of the worse end (rounding noise)
 
 
@@ -262,10 +260,9 @@ def farthest_subset(X: np.ndarray, n: int, rng: np.random.Generator) -> np.ndarr
     then repeatedly take the point farthest from those taken. Indices of ``n`` rows.
 
     Points are visited in a k-d tree's leaf order (neighbours in space are neighbours in
-    index). A small sample updates every point's gap per step in a compiled loop; a large
-    one only the points a ball query returns (a new point can only lower the gaps of points
-    within the current largest gap of it), finding the largest gap from per-block maxima.
-    Both take the same points (the first of equal gaps in leaf order).
+    index), so the selection (``farthest_points`` of either formulation) can skip regions
+    whose points a new point cannot come nearer; every formulation takes the same points
+    (the first of equal gaps in leaf order).
     """
     if n >= len(X):
         return np.arange(len(X))
@@ -273,28 +270,7 @@ def farthest_subset(X: np.ndarray, n: int, rng: np.random.Generator) -> np.ndarr
     order = cKDTree(X).indices
     Y = X[order]
     nxt = int(np.flatnonzero(order == first)[0])
-    pick = kernels().farthest_points if len(Y) <= FARTHEST_DENSE_POINTS else _farthest_tree
-    return order[pick(Y, n, nxt)]
-
-
-def _farthest_tree(Y: np.ndarray, n: int, nxt: int) -> np.ndarray:
-    tree = cKDTree(Y)
-    B = FARTHEST_BLOCK
-    gap = np.full(-(-len(Y) // B) * B, -np.inf)
-    gap[: len(Y)] = ((Y - Y[nxt]) ** 2).sum(axis=1)
-    blocks = gap.reshape(-1, B)
-    top = blocks.max(axis=1)
-    chosen = np.empty(n, dtype=int)
-    chosen[0] = nxt
-    for m in range(1, n):
-        b = int(np.argmax(top))
-        nxt = b * B + int(np.argmax(blocks[b]))
-        chosen[m] = nxt
-        near = np.asarray(tree.query_ball_point(Y[nxt], np.sqrt(gap[nxt]) * (1 + 1e-9), return_sorted=False), dtype=int)
-        gap[near] = np.minimum(gap[near], ((Y[near] - Y[nxt]) ** 2).sum(axis=1))
-        touched = np.unique(near // B)
-        top[touched] = blocks[touched].max(axis=1)
-    return chosen
+    return order[kernels().farthest_points(Y, n, nxt)]
 
 
 def scattered_sample(

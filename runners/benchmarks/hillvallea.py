@@ -52,7 +52,7 @@ def port_runs(function: int, runs: int, mode: str, repeats: int = 1) -> list[dic
     problem = make(function)
     shortcut = mode == "shortcut"
     alg = HillVallEA(stop_at_known_optima=shortcut)  # holds no run state: one serves every run
-    warm_up(alg)  # the compiled kernels, as rlns-run takes them (else the numpy path, rlns/algorithms/hillvallea_path.py)
+    warm_up(alg)  # the compiled kernels, as rlns-run takes them (else the numpy path, rlns/algorithms/kernel_path.py)
     minimize(alg, problem, population=1, seed=runs, max_evaluations=problem.max_evaluations)  # untimed warm-up
     out = []
     for seed in range(runs):
