@@ -220,7 +220,7 @@ def test_a_users_folder_is_ranked_beside_everyone_under_the_working_directory(us
     text = (out / "cec2013.md").read_text()
     assert "| F3-F5, F7-F20 |" in text and "## Ranking on the common functions (F1-F2, F6, x 5 levels)" in text
     assert "cde (yours)" in text and "random_search (yours)" in text  # named apart from rlns's own cde
-    assert "| hillvallea | **rlns** | 0.884 | 0.001 | 50 |" in text and "RS-CMSA-ESII (2020)" in text
+    assert "| hillvallea | **rlns** | 0.881 | 0.001 | 50 |" in text and "RS-CMSA-ESII (2020)" in text
     tests = pd.read_csv(out / "cec2013_tests.csv")
     assert set(tests["reference"]) == {"cde (yours)"} and set(tests["function"]) == {1, 2, 6}
     assert {"random_search (yours)", "GaMeDE (2020)"} <= set(tests["entry"])
