@@ -29,12 +29,21 @@ from rlns.warmup import warm_up
 from runners.benchmarks.algorithms import Timed
 
 
-def profile_entry(algorithm: str, function: int, seeds: int, profiler: cProfile.Profile | None) -> dict:
-    cpu = time.process_time()
+def league_entry(algorithm: str, function: int) -> tuple:
+    """``(algorithm, problem, minimize's budget keywords)`` of one league cell under the
+    ``+experiment=cec2013`` protocol, the kernels warmed as rlns-run warms them (else
+    HillVallEA's numpy path). Needs Hydra initialised on ``CONF_DIR``."""
     cfg = compose("config", overrides=["+experiment=cec2013", f"algorithm={algorithm}", f"problem.function={function}"])
     v = validate(cfg)
     algo, problem = catalogue.build({"algorithm": v.algorithm_cfg, "problem": v.problem_cfg})
-    warm_up(algo)  # the compiled kernels, as rlns-run takes them (else HillVallEA's numpy path)
+    warm_up(algo)
+    b = v.budget
+    return algo, problem, {"population": b.population, "iterations": b.iterations, "max_evaluations": b.evaluations}
+
+
+def profile_entry(algorithm: str, function: int, seeds: int, profiler: cProfile.Profile | None) -> dict:
+    cpu = time.process_time()
+    algo, problem, budget = league_entry(algorithm, function)
     setup = time.process_time() - cpu
     timed = Timed(problem, clock=time.process_time)  # CPU time spent evaluating
     run_cpu = 0.0
@@ -42,8 +51,7 @@ def profile_entry(algorithm: str, function: int, seeds: int, profiler: cProfile.
         start = time.process_time()
         if profiler is not None:
             profiler.enable()
-        minimize(algo, timed, population=v.budget.population, iterations=v.budget.iterations,
-                 max_evaluations=v.budget.evaluations, seed=seed)  # fmt: skip
+        minimize(algo, timed, seed=seed, **budget)
         if profiler is not None:
             profiler.disable()
         run_cpu += time.process_time() - start

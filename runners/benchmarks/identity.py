@@ -49,21 +49,20 @@ def digest(*arrays: np.ndarray) -> str:
 
 
 def budget(name: str, fn: int, evaluations: int | None) -> tuple:
-    """``(algorithm, problem, minimize's budget keywords)``: ``evaluations`` at population 1
-    (an algorithm sizing its own), or, for ``None``, the league's protocol."""
+    """``(algorithm, problem, minimize's budget keywords)``, the kernels warmed: ``evaluations``
+    at population 1 (an algorithm sizing its own), or, for ``None``, the league's protocol
+    (:func:`runners.profile_league.league_entry`)."""
     if evaluations is not None:
-        return get_algorithm(name), make(fn), {"population": 1, "max_evaluations": evaluations}
-    from hydra import compose, initialize_config_dir
+        algorithm = get_algorithm(name)
+        warm_up(algorithm)
+        return algorithm, make(fn), {"population": 1, "max_evaluations": evaluations}
+    from hydra import initialize_config_dir
 
-    from rlns import catalogue
-    from rlns.config import validate
     from rlns.run_cli import CONF_DIR
+    from runners.profile_league import league_entry
 
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
-        v = validate(compose("config", overrides=["+experiment=cec2013", f"algorithm={name}", f"problem.function={fn}"]))
-    algorithm, problem = catalogue.build({"algorithm": v.algorithm_cfg, "problem": v.problem_cfg})
-    b = v.budget
-    return algorithm, problem, {"population": b.population, "iterations": b.iterations, "max_evaluations": b.evaluations}
+        return league_entry(name, fn)
 
 
 def fingerprints(evaluations: int | None, algorithms=ALGORITHMS, functions=FUNCTIONS, seeds=SEEDS) -> dict[str, dict]:
@@ -71,7 +70,6 @@ def fingerprints(evaluations: int | None, algorithms=ALGORITHMS, functions=FUNCT
     for name in algorithms:
         for fn in functions:
             algorithm, problem, keywords = budget(name, fn, evaluations)
-            warm_up(algorithm)
             for seed in seeds:
                 res = minimize(algorithm, problem, seed=seed, **keywords)
                 out[f"{name} F{fn} seed {seed}"] = {
