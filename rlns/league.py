@@ -243,17 +243,13 @@ def _reference(name: str, runs: pd.DataFrame) -> str:
     return name
 
 
-def inputs_and_shipped(folders: list[Path]) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """(per-run frame, per-cell frame) of the folders' entries and rlns's shipped league:
-    the shipped runs where present, else the shipped cells. A folder's entry named like
-    one of rlns's is shown as ``name (yours)``."""
+def inputs_and_shipped(folders: list[Path]) -> pd.DataFrame:
+    """The per-run frame of the folders' entries and rlns's shipped league runs. A folder's
+    entry named like one of rlns's is shown as ``name (yours)``."""
     yours = data.folder_runs(folders) if folders else pd.DataFrame(columns=data.RUN_COLUMNS)
-    rlns_runs, shipped = data.shipped_runs(), data.shipped_cells()
-    taken = set(rlns_runs["entry"]) | set(shipped["entry"])
-    yours = yours.replace({"entry": {e: f"{e} (yours)" for e in set(yours["entry"]) & taken}})
-    shipped = shipped[~shipped["entry"].isin(set(rlns_runs["entry"]))]
-    runs = pd.concat([df for df in (yours, rlns_runs) if len(df)], ignore_index=True) if len(yours) + len(rlns_runs) else yours
-    return runs, shipped
+    rlns_runs = data.shipped_runs()
+    yours = yours.replace({"entry": {e: f"{e} (yours)" for e in set(yours["entry"]) & set(rlns_runs["entry"])}})
+    return pd.concat([df for df in (yours, rlns_runs) if len(df)], ignore_index=True) if len(yours) + len(rlns_runs) else yours
 
 
 def export_runs(argv: list[str]) -> int:
@@ -329,30 +325,25 @@ def _tables(args: argparse.Namespace, console: Console) -> tuple[dict[str, bytes
         raise LeagueInputError(str(err), status=2) from None
     timings: dict[str, float] = {}
     if args.scale is None:
-        runs, shipped = inputs_and_shipped(folders)
+        runs = inputs_and_shipped(folders)
         title = "CEC 2013 niching suite: " + (f"{', '.join(map(str, folders))} beside" if folders else "rlns's league beside")
         title += " rlns's league and the published entrants" if folders else " the published entrants"
         out = args.output or Path("results") / ("league" if folders else "tables")
     else:
         runs, timings = _scale_runs(args, console)
-        shipped = pd.DataFrame(columns=data.CELL_COLUMNS)
         title = f"CEC 2013 niching suite: rlns ({args.scale} scale) beside the published entrants"
         out = args.output or Path("results") / ("tables" if args.scale == "paper" else f"{args.scale}_tables")
     all_runs = pd.concat([df for df in (runs, published_runs) if len(df)], ignore_index=True)
     yours = runs.loc[runs["kind"] == "yours", "entry"]
     reference = _reference(args.reference, all_runs) if args.reference else (yours.iloc[0] if len(yours) else None)
     ours = cells_from_runs(runs)
-    cells = pd.concat([df for df in (ours, shipped, published) if len(df)], ignore_index=True)
+    cells = pd.concat([df for df in (ours, published) if len(df)], ignore_index=True)
     measured = runs[runs["kind"] != "rlns"] if len(runs) else runs  # rows of this machine's folders (shipped rows name no platform)
     mixes = platform_mixes(measured, ["entry", "function"]) if len(measured) else []
     for message in mixes:
         console.print(f"note: {message}", markup=False, highlight=False, soft_wrap=True)
     notes = [f"Entries with per-run data: {data.describe(runs)}." if len(runs) else "",
              f"{describe_platforms(measured)}." if len(measured) else "", *mixes,
-             f"rlns's entries {', '.join(dict.fromkeys(shipped['entry']))}: the shipped per-cell values ({data.SHIPPED_CELLS}); "
-             "their per-run counts are not shipped yet, so they are not tested run by run. They are the runs of the "
-             "league at commit 1829f58; crowding_de's settings changed since (its own population of 100, "
-             "docs/league_settings.md), so its shipped cells are of the former suite rule." if len(shipped) else "",
              f"Published with per-run counts (tested run by run against a reference): {', '.join(dict.fromkeys(published_runs['entry']))}; "
              "the 2013 and 2015 entrants and GECCO 2016-19 publish means only."]  # fmt: skip
     return build(all_runs, cells, gecco, reference, title, [n for n in notes if n], not args.no_figure), out, timings

@@ -9,8 +9,7 @@ runs shipped with the package (:func:`shipped_runs`, ``rlns/data/league_runs.csv
 
 Per-cell frame (``CELL_COLUMNS``): PR and SR per (entry, function, accuracy level),
 computed from runs by :func:`cells_from_runs` or read from the published 20 x 5 matrices
-(:func:`published_cells`) and rlns's shipped league cells (:func:`shipped_cells`,
-``rlns/data/league_cells.csv``, for entries whose runs are not shipped).
+(:func:`published_cells`).
 
 PR = found / (optima x runs), SR = share of runs that found all (report section 4).
 """
@@ -35,7 +34,7 @@ FOUND = [f"found_{label}" for label in LEVELS]  # the per-run frame's count colu
 ROW_FOUND = [f"cec2013_found_{label}" for label in LEVELS]  # the same in a run row (results folder)
 RUN_COLUMNS = ["entry", "kind", "source", "function", "seed", *FOUND, "optima", "evaluations", "commit"]
 CELL_COLUMNS = ["entry", "kind", "function", "accuracy", "PR", "SR", "runs", "run_se", "source"]
-SHIPPED_RUNS, SHIPPED_CELLS = "league_runs.csv.gz", "league_cells.csv"
+SHIPPED_RUNS = "league_runs.csv.gz"
 PUBLISHED_YEARS = ("2013", "2015", "2020")
 
 
@@ -189,17 +188,6 @@ def read_runs_table(handle, name: str) -> pd.DataFrame:
     if missing:
         raise LeagueInputError(f"{name}: not a league runs table (missing columns {', '.join(missing)})")
     return runs
-
-
-def shipped_cells() -> pd.DataFrame:
-    """rlns's own league cells shipped with the package (``rlns/data/league_cells.csv``:
-    PR, SR, runs, run s.e. and mean evaluations per entry, function and level, from the
-    league table of the 10- and 50-run league, results/tables/cec2013.md of commit 1829f58)."""
-    path = _package_file(SHIPPED_CELLS)
-    if not path.is_file():
-        return pd.DataFrame(columns=[*CELL_COLUMNS, "evaluations"])
-    cells = pd.read_csv(io.BytesIO(path.read_bytes()), dtype={"accuracy": str})
-    return cells.assign(kind="rlns", source="rlns/data/" + SHIPPED_CELLS)[[*CELL_COLUMNS, "evaluations"]]
 
 
 def updated_runs(path: Path, runs: pd.DataFrame) -> pd.DataFrame:

@@ -128,13 +128,6 @@ def test_missing_competition_folder_names_it(tmp_path):
         league_data.published_cells(tmp_path / "competition")
 
 
-def test_the_shipped_cells_are_rlns_entries_at_every_cell():
-    cells = league_data.shipped_cells()
-    assert set(cells["kind"]) == {"rlns"} and set(cells.groupby("entry").size()) == {100}
-    assert {"ssa_rlns", "hillvallea", "cde"} <= set(cells["entry"])
-    assert cells.groupby("entry")["PR"].mean()["hillvallea"] == pytest.approx(0.884, abs=5e-4)  # results/tables/cec2013.md
-
-
 # --- the run-by-run tests ---------------------------------------------------------------
 
 
@@ -252,8 +245,8 @@ def test_export_runs_writes_the_compact_table_the_package_reads(user_results, tm
     assert set(shipped["kind"]) == {"rlns"} and len(shipped) == 18
     from_folder = league_data.folder_runs([user_results])
     assert shipped[league_data.FOUND].to_numpy().tolist() == from_folder[league_data.FOUND].to_numpy().tolist()
-    runs, cells = league.inputs_and_shipped([])
-    assert set(runs["entry"]) == {"cde", "random_search"} and not set(cells["entry"]) & {"cde", "random_search"}
+    runs = league.inputs_and_shipped([])
+    assert set(runs["entry"]) == {"cde", "random_search"} and set(runs["kind"]) == {"rlns"}
 
 
 def test_export_runs_update_replaces_the_folders_entries_and_keeps_the_others(user_results, tmp_path, capsys):
@@ -275,8 +268,9 @@ def test_shipped_league_has_every_rlns_entry_its_shipped_runs_first_and_no_tests
     text = (tmp_path / "cec2013.md").read_text()
     assert "Run-by-run tests" not in text and "| ssa_rlns_hv | **rlns** |" in text and not (tmp_path / "cec2013_tests.csv").exists()
     shipped = set(league_data.shipped_runs()["entry"])
-    assert {"cde", "ssa", "random_search"} <= shipped  # the 50-run league's per-run counts (rlns/data/league_runs.csv.gz)
-    for entry in shipped:  # an entry with shipped runs is read from them, not from its former cells
+    assert {"cde", "ssa", "random_search", "eo_rlns", "pso_rlns"} <= shipped  # per-run counts (rlns/data/league_runs.csv.gz)
+    assert set(re.findall(r"^\| \d+ \| (\S+) \| \*\*rlns\*\* \|", text, flags=re.M)) == shipped  # every rlns entry, from its runs
+    for entry in shipped:
         row = re.search(rf"^\| \d+ \| {entry} \| \*\*rlns\*\* \|.*$", text, flags=re.M).group(0)
         assert row.endswith("| 50 |  | rlns/data/league_runs.csv.gz |")
 

@@ -6,7 +6,15 @@ it against a compiled brute force that does only the arithmetic (every pairwise 
 distance, a sorted insertion of the k best per row; numba, one thread), on the league's
 shape (n = 1000, k = 40) in 2, 5, 10 and 20 dimensions, on uniform and on clustered
 populations (8 clusters of spread 1e-3, as late in a run). Process CPU time per query;
-the ratio > 1 means the tree is faster. The brute force is a yardstick here, not used by rlns.
+the ratio > 1 means the tree is faster.
+
+A second yardstick, ``candidates``, is the design that would keep the tree's answers bit
+for bit: every squared distance summed in a quick order (the points in SIMD lanes), an upper
+bound of the (k+1)-th smallest from the minima of 2(k+1) index classes (any k+1 points bound
+it), the few points under the bound (times 1 + 1e-12, above any two orders' rounding) summed
+again in cKDTree's own order (four interleaved partial sums) and sorted; a row whose k+1
+nearest are not clear of (near) ties would go to the tree. Neither is used by rlns
+(docs/cec2013.md, "League time").
 
     python -m runners.bench knn
 """
@@ -50,6 +58,64 @@ def brute_force(X: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
     return np.sqrt(square), index
 
 
+@numba.njit(cache=True, nogil=True)
+def _tree_order_square(X: np.ndarray, a: int, q: np.ndarray) -> float:
+    """cKDTree's squared distance: four interleaved partial sums, ((a0 + a1) + a2) + a3,
+    then the remaining coordinates in turn."""
+    d = X.shape[1]
+    d4 = d - d % 4
+    s = 0.0
+    if d4:
+        a0 = a1 = a2 = a3 = 0.0
+        for c in range(0, d4, 4):
+            t0, t1, t2, t3 = X[a, c] - q[c], X[a, c + 1] - q[c + 1], X[a, c + 2] - q[c + 2], X[a, c + 3] - q[c + 3]
+            a0 += t0 * t0
+            a1 += t1 * t1
+            a2 += t2 * t2
+            a3 += t3 * t3
+        s = ((a0 + a1) + a2) + a3
+    for c in range(d4, d):
+        t = X[a, c] - q[c]
+        s += t * t
+    return s
+
+
+@numba.njit(cache=True, nogil=True)
+def candidates(X: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Distance-sorted k nearest of every row by the filter described above, and whether
+    each row is clear of ties (else the tree would answer it)."""
+    n, d = X.shape
+    XT = np.ascontiguousarray(X.T)
+    classes = min(n, 2 * (k + 1))
+    s, low = np.empty(n), np.empty(classes)
+    picked, exact = np.empty(n, np.int64), np.empty(n)
+    index, square, clear = np.empty((n, k), np.int64), np.empty((n, k)), np.empty(n, np.bool_)
+    for r in range(n):
+        q = X[r]
+        for p in range(n):
+            t = XT[0, p] - q[0]
+            s[p] = t * t
+        for c in range(1, d):
+            for p in range(n):
+                t = XT[c, p] - q[c]
+                s[p] += t * t
+        low[:] = np.inf
+        for p in range(n):
+            low[p % classes] = min(low[p % classes], s[p])
+        bound = np.partition(low, k)[k] * (1.0 + 1e-12)
+        m = 0
+        for p in range(n):
+            picked[m] = p
+            m += s[p] <= bound
+        for i in range(m):
+            exact[i] = _tree_order_square(X, picked[i], q)
+        order = np.argsort(exact[:m])
+        ranked = exact[order]
+        clear[r] = np.all(ranked[1 : k + 1] > ranked[:k] * (1.0 + 1e-9))
+        index[r], square[r] = picked[order[:k]], ranked[:k]
+    return index, np.sqrt(square), clear
+
+
 def population(kind: str, dim: int, rng: np.random.Generator) -> np.ndarray:
     if kind == "uniform":
         return rng.uniform(-5.0, 5.0, (N, dim))
@@ -67,14 +133,22 @@ def cpu_per_call(fn, *args) -> float:
 def run() -> list[dict]:
     rng = np.random.default_rng(0)
     brute_force(rng.random((K + 1, 2)), K)  # compile before the clock
+    candidates(rng.random((3 * K, 2)), K)
     rows = []
     for dim in (2, 5, 10, 20):
         for kind in ("uniform", "clustered"):
             X = population(kind, dim, rng)
             tree, brute = cpu_per_call(nearest, X, K), cpu_per_call(brute_force, X, K)
-            same = np.array_equal(np.sort(nearest(X, K).index, axis=1), np.sort(brute_force(X, K)[1], axis=1))
+            filtered = cpu_per_call(candidates, X, K)
+            nb, (index, distance, clear) = nearest(X, K), candidates(X, K)
+            same = np.array_equal(np.sort(nb.index, axis=1), np.sort(brute_force(X, K)[1], axis=1))
+            bits = np.array_equal(index[clear], nb.index[clear]) and np.array_equal(distance[clear], nb.distance[clear])
             rows.append({
                 "name": f"{dim}-D {kind}: brute force / cKDTree", "value": brute / tree, "unit": "x",
                 "note": f"cKDTree {1e3 * tree:.1f} ms, brute force {1e3 * brute:.1f} ms per query; same neighbours: {same}",
+            })
+            rows.append({
+                "name": f"{dim}-D {kind}: candidates / cKDTree", "value": filtered / tree, "unit": "x",
+                "note": f"candidates {1e3 * filtered:.1f} ms per query; rows clear {clear.mean():.3f}, the tree's bits there: {bits}",
             })
     return rows
