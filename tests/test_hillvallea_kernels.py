@@ -174,10 +174,11 @@ def test_block_distances_sum_in_numpys_order(d):
     rng = np.random.default_rng(d)
     Y = rng.standard_normal((300, d)) * 10.0 ** rng.integers(-6, 6, (300, d))  # magnitudes where the order shows
     p = Y[7].copy()
-    YT = np.ascontiguousarray(Y.T)
     res = np.empty(128)
     for start, end in ((0, 128), (128, 256), (256, 300)):
-        kernels._block_distances(YT, p, start, end, np.empty((8, 128)), res)
+        block = np.zeros((d, 128))
+        block[:, : end - start] = Y[start:end].T
+        kernels._block_distances(block, p, end - start, np.empty((8, 128)), res)
         assert np.array_equal(res[: end - start], ((Y[start:end] - p) ** 2).sum(axis=1))
 
 
@@ -197,6 +198,50 @@ def test_farthest_subset_matches_the_plain_greedy_selection(dim, dense_up_to, mo
     Y = L[cKDTree(L).indices]
     n = len(Y) // 2
     assert np.array_equal(kernel_path.kernels().farthest_points(Y, n, 0), _greedy(Y, n, 0))
+
+
+def _tree_sets(P, Q, k):
+    return [set(row) for row in np.asarray(cKDTree(P).query(Q, k=k)[1]).reshape(len(Q), k)]
+
+
+@pytest.mark.parametrize("dim", [kernels.NEAREST_MIN_DIM, 10, 20])
+def test_nearest_samples_are_the_trees_sets_and_ties_go_to_the_tree(dim):
+    """The all-pairs kernel's ``k`` nearest are the k-d tree's, as sets, on 3 000 points,
+    2 000 of them in coincident pairs, so that many queries (uniform ones, at a sample's
+    own place) see their ``k``-th and ``(k + 1)``-th nearest tied: exactly those rows are
+    reported unclear (a tie at the boundary, found with the tree's own distances), and
+    ``nearest_samples`` takes them from the tree."""
+    rng = np.random.default_rng(dim)
+    P = np.vstack([np.repeat(rng.random((1000, dim)), 2, axis=0), rng.random((1000, dim))])[rng.permutation(3000)]
+    Q = np.vstack([rng.random((400, dim)), P[:300]])
+    k = dim + 2 if dim % 2 else dim + 1  # odd, so the boundary can split a coincident pair
+    near, clear = kernels._nearest_all_pairs(P, Q, k)
+    dist = np.asarray(cKDTree(P).query(Q, k=k + 1)[0])
+    tied = dist[:, k - 1] * (1 + kernels.CLEAR_MARGIN) >= dist[:, k]
+    assert 50 <= tied.sum() <= 500 and np.array_equal(~clear, tied)
+    expected = _tree_sets(P, Q, k)
+    assert [set(row) for row in near[clear]] == [e for e, c in zip(expected, clear) if c]
+    assert [set(row) for row in kernels.nearest_samples(P, Q, k)] == expected
+
+
+@pytest.mark.parametrize("dim, n", [(kernels.NEAREST_MIN_DIM - 1, 700), (10, 5), (10, 1100), (20, 1500)])
+def test_scattered_sample_is_the_same_on_both_paths(dim, n):
+    """The candidates kept and thinned are the same on either path: below
+    ``NEAREST_MIN_DIM`` the compiled path asks the tree too; fewer earlier samples than
+    ``d + 1``; samples in three labelled clusters and an unlabelled rest, so that
+    rejections happen (chunks of 512 earlier samples and a partial last one)."""
+    problem = FunctionProblem(lambda X: X.sum(axis=1), [(0.0, 1.0)] * dim, vectorized=True)
+    rng = np.random.default_rng(dim)
+    previous = rng.random((n, dim))
+    centres = rng.random((3, dim))
+    gaps = ((previous[:, None, :] - centres[None]) ** 2).sum(axis=2)
+    labels = np.where(gaps.min(axis=1) < np.quantile(gaps.min(axis=1), 0.7), gaps.argmin(axis=1), -1)
+    samples = []
+    for use in (kernel_path.use_numpy, kernel_path.use_compiled):
+        use()
+        samples.append(hv.scattered_sample(problem, 400, previous, labels, np.random.default_rng(7)))
+    kernel_path.use_numpy()
+    assert samples[0].shape == (400, dim) and np.array_equal(samples[0], samples[1])
 
 
 def _himmelblau(X):

@@ -1,5 +1,6 @@
 """Compiled (numba) loops of HillVallEA's hot paths: one AMaLGaM-Univariate generation of
-many small searches, and the greedy farthest-point selection of a sample.
+many small searches, the greedy farthest-point selection of a sample, and the nearest
+earlier samples of a new sample's candidates.
 
 HillVallEA runs a handful of searches of 8-40 members each; as numpy array operations a
 generation is about a hundred calls of a microsecond each, more than the evaluations of
@@ -7,13 +8,17 @@ the small CEC 2013 functions cost. These kernels do the same arithmetic in one c
 loop. They give the very numbers of the numpy formulation they replaced, bit for bit:
 every sum adds in numpy's order (:func:`add_reduce`), every other operation is one IEEE
 operation in the same order, and no fast-math is used. The rules and their sources are in
-:mod:`rlns.algorithms.amalgam` and :mod:`rlns.algorithms.hillvalley`.
+:mod:`rlns.algorithms.amalgam` and :mod:`rlns.algorithms.hillvalley`. The nearest
+samples are a set, not a sum: a candidate's set is the k-d tree's wherever the kernel's
+distances leave no (near) tie at its edge, and the tree answers the rest.
 """
 
 from __future__ import annotations
 
 import numba
 import numpy as np
+
+from rlns.algorithms import hillvallea_numpy
 
 PAIRWISE_BLOCK = 128  # numpy's PW_BLOCKSIZE
 jit = numba.njit(cache=True, nogil=True)
@@ -240,45 +245,45 @@ FARTHEST_BLOCK = 128  # rows per block of farthest_points (measured: runners/ben
 
 
 @jit
-def _block_distances(YT: np.ndarray, p: np.ndarray, start: int, end: int, R: np.ndarray, res: np.ndarray) -> None:
-    """``res[:end - start]``: the squared distances to ``p`` of the columns ``start:end`` of
-    ``YT`` (d, m), each summed as numpy sums a row (below 8 terms in turn; up to 128, eight
+def _block_distances(block: np.ndarray, p: np.ndarray, w: int, R: np.ndarray, res: np.ndarray) -> None:
+    """``res[:w]``: the squared distances to ``p`` of the first ``w`` columns of ``block``
+    (d, B), each summed as numpy sums a row (below 8 terms in turn; up to 128, eight
     interleaved partial sums, combined as a tree, then the remainder; beyond, halves). Up
     to 128 terms the points are the inner loops, so they run in SIMD lanes: the same IEEE
     operations in the same order, so the same sums."""
-    d, w = YT.shape[0], end - start
+    d = block.shape[0]
     if d > PAIRWISE_BLOCK:
         sq = np.empty(d)
         for i in range(w):
             for c in range(d):
-                t = YT[c, start + i] - p[c]
+                t = block[c, i] - p[c]
                 sq[c] = t * t
             res[i] = _pairwise(sq, 0, d)
         return
     if d < 8:
         for i in range(w):
-            t = YT[0, start + i] - p[0]
+            t = block[0, i] - p[0]
             res[i] = t * t
         for c in range(1, d):
             for i in range(w):
-                t = YT[c, start + i] - p[c]
+                t = block[c, i] - p[c]
                 res[i] += t * t
         return
     for c in range(8):
         for i in range(w):
-            t = YT[c, start + i] - p[c]
+            t = block[c, i] - p[c]
             R[c, i] = t * t
     d8 = d - d % 8
     for c in range(8, d8):
         k = c % 8
         for i in range(w):
-            t = YT[c, start + i] - p[c]
+            t = block[c, i] - p[c]
             R[k, i] += t * t
     for i in range(w):
         res[i] = ((R[0, i] + R[1, i]) + (R[2, i] + R[3, i])) + ((R[4, i] + R[5, i]) + (R[6, i] + R[7, i]))
     for c in range(d8, d):
         for i in range(w):
-            t = YT[c, start + i] - p[c]
+            t = block[c, i] - p[c]
             res[i] += t * t
 
 
@@ -295,8 +300,11 @@ def farthest_points(Y: np.ndarray, n: int, first: int) -> np.ndarray:
     the first largest gap of the first block holding the largest: the first in row order."""
     m, d = Y.shape
     B = FARTHEST_BLOCK
-    YT = np.ascontiguousarray(Y.T)
     nb = (m + B - 1) // B
+    YB = np.empty((nb, d, B))  # each block's coordinates together: rows of a plain transpose
+    for i in range(m):  # lie a power-of-two stride apart, on the same cache sets (3x slower)
+        for c in range(d):
+            YB[i // B, c, i % B] = Y[i, c]
     lo, hi = np.empty((nb, d)), np.empty((nb, d))
     gap, top = np.empty(m), np.empty(nb)
     R, res = np.empty((8, B)), np.empty(B)
@@ -304,9 +312,9 @@ def farthest_points(Y: np.ndarray, n: int, first: int) -> np.ndarray:
     for b in range(nb):
         start, end = b * B, min(m, (b + 1) * B)
         for c in range(d):
-            lo[b, c] = YT[c, start:end].min()
-            hi[b, c] = YT[c, start:end].max()
-        _block_distances(YT, p, start, end, R, res)
+            lo[b, c] = YB[b, c, : end - start].min()
+            hi[b, c] = YB[b, c, : end - start].max()
+        _block_distances(YB[b], p, end - start, R, res)
         gap[start:end] = res[: end - start]
         top[b] = gap[start:end].max()
     chosen = np.empty(n, np.int64)
@@ -332,7 +340,7 @@ def farthest_points(Y: np.ndarray, n: int, first: int) -> np.ndarray:
             if reach > top[b] * (1.0 + 1e-9):
                 continue
             start, end = b * B, min(m, (b + 1) * B)
-            _block_distances(YT, p, start, end, R, res)
+            _block_distances(YB[b], p, end - start, R, res)
             lowered = False
             for i in range(end - start):
                 if res[i] < gap[start + i]:
@@ -341,6 +349,81 @@ def farthest_points(Y: np.ndarray, n: int, first: int) -> np.ndarray:
             if lowered:
                 top[b] = gap[start:end].max()
     return chosen
+
+
+NEAREST_CHUNK = 512  # sample points measured at a time, stored together
+NEAREST_QUERY_BLOCK = 32  # query points measured against each chunk while it is in cache
+NEAREST_MIN_DIM = 8  # below, scipy's k-d tree answers faster (measured: runners/benchmarks/nearest_samples.py)
+CLEAR_MARGIN = 1e-9  # relative gap between the k-th and (k+1)-th smallest squared distance
+
+
+def nearest_samples(P: np.ndarray, Q: np.ndarray, k: int) -> np.ndarray:
+    """As :func:`rlns.algorithms.hillvallea_numpy.nearest_samples`: the ``k`` rows of ``P``
+    nearest each row of ``Q``, each row of the answer the same *set* as scipy's k-d tree
+    gives (in ascending distance, but near-equal distances in either order). From
+    ``NEAREST_MIN_DIM`` dimensions by comparing every pair (:func:`_nearest_all_pairs`), the
+    rows it reports near a tie and lower dimensions by the tree."""
+    if P.shape[1] < NEAREST_MIN_DIM:
+        return hillvallea_numpy.nearest_samples(P, Q, k)
+    nearest, clear = _nearest_all_pairs(P, Q, k)
+    if not clear.all():
+        nearest[~clear] = hillvallea_numpy.nearest_samples(P, Q[~clear], k)
+    return nearest
+
+
+@jit
+def _insert(top_d: np.ndarray, top_i: np.ndarray, v: float, i: int) -> None:
+    """Put ``(v, i)`` into the ascending ``top_d`` (its last value falls out)."""
+    j = len(top_d) - 1
+    while j > 0 and top_d[j - 1] > v:
+        top_d[j], top_i[j] = top_d[j - 1], top_i[j - 1]
+        j -= 1
+    top_d[j], top_i[j] = v, i
+
+
+@jit
+def _nearest_all_pairs(P: np.ndarray, Q: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """For each row of ``Q``: the ``k`` rows of ``P`` at the smallest squared distances, and
+    whether that set is clear of a (near) tie: the ``(k + 1)``-th smallest exceeds the
+    ``k``-th by a relative ``CLEAR_MARGIN``, far above the rounding of a ``d``-term sum in
+    any order, so a clear row's set is the k-d tree's whatever order it sums in.
+
+    Every pair is measured, the points in SIMD lanes; ``P`` is copied in chunks of
+    ``NEAREST_CHUNK`` points, each chunk's coordinates together (a plain transpose puts a
+    chunk's rows a power-of-two stride apart, onto the same cache sets: 5x slower), and
+    each chunk serves a block of queries while it is in cache. In 10-20 dimensions a k-d
+    tree prunes little of HillVallEA's uniform samples and answers several times slower."""
+    n, d = P.shape
+    B = NEAREST_CHUNK
+    chunks = (n + B - 1) // B
+    PB = np.empty((chunks, d, B))
+    for i in range(n):
+        for c in range(d):
+            PB[i // B, c, i % B] = P[i, c]
+    keep = min(k + 1, n)
+    top_d = np.full((len(Q), keep), np.inf)
+    top_i = np.zeros((len(Q), keep), np.int64)
+    dist = np.empty(B)
+    for q0 in range(0, len(Q), NEAREST_QUERY_BLOCK):
+        for b in range(chunks):
+            w, chunk = min(B, n - b * B), PB[b]
+            for r in range(q0, min(len(Q), q0 + NEAREST_QUERY_BLOCK)):
+                for i in range(w):
+                    t = chunk[0, i] - Q[r, 0]
+                    dist[i] = t * t
+                for c in range(1, d):
+                    for i in range(w):
+                        t = chunk[c, i] - Q[r, c]
+                        dist[i] += t * t
+                bound = top_d[r, keep - 1]
+                for i in range(w):
+                    if dist[i] < bound:
+                        _insert(top_d[r], top_i[r], dist[i], b * B + i)
+                        bound = top_d[r, keep - 1]
+    clear = np.empty(len(Q), np.bool_)
+    for r in range(len(Q)):
+        clear[r] = keep == k or top_d[r, k] > top_d[r, k - 1] * (1.0 + CLEAR_MARGIN)
+    return top_i[:, :k].copy(), clear
 
 
 def _signatures() -> dict:
@@ -352,6 +435,7 @@ def _signatures() -> dict:
         estimate_and_sample: (f3, f2, f2, f2, f1, i1, i1, f2, f3, f1, f1, i, f, f, f1),
         select_and_adapt: (f2, f1, f2, f2, f1, f1, i1, f3, f2, b1, i1, f3, f2, i, i, f, f, f, f, f),
         farthest_points: (f2, i, i),
+        _nearest_all_pairs: (f2, f2, i),
     }
 
 

@@ -122,3 +122,10 @@ def _farthest_tree(Y: np.ndarray, n: int, nxt: int) -> np.ndarray:
         touched = np.unique(near // B)
         top[touched] = blocks[touched].max(axis=1)
     return chosen
+
+
+def nearest_samples(P: np.ndarray, Q: np.ndarray, k: int) -> np.ndarray:
+    """The ``k`` rows of ``P`` nearest each row of ``Q`` (scipy's k-d tree), shape
+    ``(len(Q), k)``. Callers use each row as a set (the compiled formulation may list
+    near-equal distances in another order)."""
+    return np.asarray(cKDTree(P).query(Q, k=k)[1]).reshape(len(Q), k)

@@ -283,14 +283,12 @@ def scattered_sample(
     if len(previous) == 0:
         C = problem.sample_uniform(want, rng)
         return C[farthest_subset(C, n, rng)]
-    tree = cKDTree(previous)
     k = min(problem.dim + 1, len(previous))
     kept: list[np.ndarray] = []
     total = 0
     while total < want:
         C = problem.sample_uniform(want - total, rng)
-        _, nb = tree.query(C, k=k)
-        lab = labels[np.asarray(nb).reshape(len(C), k)]
+        lab = labels[kernels().nearest_samples(previous, C, k)]
         inside = (lab[:, 0] >= 0) & np.all(lab == lab[:, :1], axis=1)
         keep = ~inside | (rng.random(len(C)) >= REJECTION)
         kept.append(C[keep])

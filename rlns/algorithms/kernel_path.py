@@ -23,8 +23,8 @@ _crowding: ModuleType | None = None
 
 
 def kernels() -> ModuleType:
-    """The module whose ``estimate_and_sample``, ``select_and_adapt`` and
-    ``farthest_points`` a run calls now."""
+    """The module whose ``estimate_and_sample``, ``select_and_adapt``,
+    ``farthest_points`` and ``nearest_samples`` a run calls now."""
     return hillvallea_numpy if _compiled is None else _compiled
 
 
