@@ -6,7 +6,7 @@ for a 1.6 s run).
 The kernels of :mod:`rlns.algorithms.kernel_path` (HillVallEA's, and crowding's nearest
 individual for CDE and CrowdingDE) are compiled when the algorithm's class is built on
 their users (its module, or a module it imported, imported ``kernel_path``, its ``kernels``
-or its ``crowding_kernels``), and from then on the process takes them instead of the numpy
+or its ``neighbour_kernels``), and from then on the process takes them instead of the numpy
 formulation (same numbers; a process that never warms up, such as a ``find_optima`` call,
 never compiles). The signatures are the ones the call sites pass (each kernel module's
 ``compile_all``); tests/test_warmup.py runs a cold cache with compiling switched off after
@@ -28,7 +28,7 @@ def uses_kernels(algorithm) -> bool:
     path = sys.modules.get(KERNELS)
     if path is None:
         return False
-    users = (path, path.kernels, path.crowding_kernels)
+    users = (path, path.kernels, path.neighbour_kernels)
     for cls in type(algorithm).__mro__:
         module = sys.modules.get(cls.__module__)
         if module is None:

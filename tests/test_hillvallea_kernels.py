@@ -20,7 +20,7 @@ from scipy.spatial import cKDTree
 
 from rlns import find_optima
 from rlns.algorithms import hillvallea_kernels as kernels
-from rlns.algorithms import hillvallea_numpy, kernel_path
+from rlns.algorithms import hillvallea_numpy, kernel_path, neighbour_kernels
 from rlns.algorithms import hillvalley as hv
 from rlns.algorithms.amalgam import (
     AMS_STEPS, DELTA_AMS, ETA_DEC, FITNESS_STD_TOL, MULTIPLIER_TOL, PARAM_STD_TOL, TAU, THETA_SDR, AMaLGaMUnivariate,
@@ -204,27 +204,29 @@ def _tree_sets(P, Q, k):
     return [set(row) for row in np.asarray(cKDTree(P).query(Q, k=k)[1]).reshape(len(Q), k)]
 
 
-@pytest.mark.parametrize("dim", [kernels.NEAREST_MIN_DIM, 10, 20])
-def test_nearest_samples_are_the_trees_sets_and_ties_go_to_the_tree(dim):
-    """The all-pairs kernel's ``k`` nearest are the k-d tree's, as sets, on 3 000 points,
-    2 000 of them in coincident pairs, so that many queries (uniform ones, at a sample's
-    own place) see their ``k``-th and ``(k + 1)``-th nearest tied: exactly those rows are
-    reported unclear (a tie at the boundary, found with the tree's own distances), and
-    ``nearest_samples`` takes them from the tree."""
+@pytest.mark.parametrize("size", [999, 3000])  # one chunk of the kernel's, three
+@pytest.mark.parametrize("dim", [neighbour_kernels.NEAREST_MIN_DIM, 10, 20])
+def test_nearest_samples_are_the_trees_sets_and_ties_go_to_the_tree(dim, size):
+    """The all-pairs kernel's ``k`` nearest (``ordered=False``) are the k-d tree's, as
+    sets, on points two thirds of which are in coincident pairs, so that many queries
+    (uniform ones, at a sample's own place) see their ``k``-th and ``(k + 1)``-th nearest
+    tied: exactly those rows are reported unclear (a tie at the boundary, found with the
+    tree's own distances), and ``nearest_samples`` takes them from the tree."""
     rng = np.random.default_rng(dim)
-    P = np.vstack([np.repeat(rng.random((1000, dim)), 2, axis=0), rng.random((1000, dim))])[rng.permutation(3000)]
+    third = size // 3
+    P = np.vstack([np.repeat(rng.random((third, dim)), 2, axis=0), rng.random((size - 2 * third, dim))])[rng.permutation(size)]
     Q = np.vstack([rng.random((400, dim)), P[:300]])
     k = dim + 2 if dim % 2 else dim + 1  # odd, so the boundary can split a coincident pair
-    near, clear = kernels._nearest_all_pairs(P, Q, k)
-    dist = np.asarray(cKDTree(P).query(Q, k=k + 1)[0])
-    tied = dist[:, k - 1] * (1 + kernels.CLEAR_MARGIN) >= dist[:, k]
+    near, clear = neighbour_kernels.nearest_all_pairs(P, Q, k, False)
+    square = np.asarray(cKDTree(P).query(Q, k=k + 1)[0]) ** 2  # the kernel compares squared distances
+    tied = square[:, k - 1] * (1 + neighbour_kernels.CLEAR_MARGIN) >= square[:, k]
     assert 50 <= tied.sum() <= 500 and np.array_equal(~clear, tied)
     expected = _tree_sets(P, Q, k)
     assert [set(row) for row in near[clear]] == [e for e, c in zip(expected, clear) if c]
     assert [set(row) for row in kernels.nearest_samples(P, Q, k)] == expected
 
 
-@pytest.mark.parametrize("dim, n", [(kernels.NEAREST_MIN_DIM - 1, 700), (10, 5), (10, 1100), (20, 1500)])
+@pytest.mark.parametrize("dim, n", [(neighbour_kernels.NEAREST_MIN_DIM - 1, 700), (10, 5), (10, 1100), (20, 1500)])
 def test_scattered_sample_is_the_same_on_both_paths(dim, n):
     """The candidates kept and thinned are the same on either path: below
     ``NEAREST_MIN_DIM`` the compiled path asks the tree too; fewer earlier samples than

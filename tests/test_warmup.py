@@ -17,7 +17,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 NO_COMPILE = """
 import rlns.experiment as E
-from rlns.algorithms import crowding_kernels as C
+from rlns.algorithms import neighbour_kernels as C
 from rlns.algorithms import hillvallea_kernels as K
 
 real = E.minimize
@@ -50,7 +50,7 @@ with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
                                        "seeds=1", "runner.workers=1", "runner.progress=false", "runner.results_dir={tmp_path}"])
 run(cfg)
 from rlns.algorithms import kernel_path
-print("ran", K.estimate_and_sample.signatures != [], kernel_path.kernels() is K, kernel_path.crowding_kernels() is C)
+print("ran", K.estimate_and_sample.signatures != [], kernel_path.kernels() is K, kernel_path.neighbour_kernels() is C)
 """
     out = _fresh(code, tmp_path)
     assert out.returncode == 0, out.stderr[-2000:]
@@ -84,7 +84,7 @@ import sys
 from rlns import find_optima
 from rlns.algorithms import kernel_path
 res = find_optima(lambda x: (x[0] ** 2 + x[1] - 11) ** 2 + (x[0] + x[1] ** 2 - 7) ** 2, [(-6, 6), (-6, 6)], seed=0)
-compiled = [m for m in ("rlns.algorithms.hillvallea_kernels", "rlns.algorithms.crowding_kernels") if m in sys.modules]
+compiled = [m for m in ("rlns.algorithms.hillvallea_kernels", "rlns.algorithms.neighbour_kernels") if m in sys.modules]
 print("found", len(res.x), "kernels", compiled, kernel_path.kernels().__name__)
 """
     out = _fresh(code, tmp_path)

@@ -25,8 +25,9 @@ One iteration (one generation, ``n`` evaluations) is NCDE Steps 1-2:
 The neighbourhoods and the first crowding round share one ``cKDTree`` of the population;
 each further crowding round rebuilds it on the updated population (n log n, no n x n).
 Once the compiled kernels are taken (``rlns-run`` warms them), a round's nearest
-individuals come from a compiled all-pairs loop instead, the tree answering only (near)
-ties, so the answers are the tree's (:func:`nearest_individuals`).
+individuals, and from 8 dimensions the neighbourhoods, come from compiled all-pairs loops
+instead, the tree answering only (near) ties, so the answers are the tree's
+(:func:`nearest_individuals`, :func:`nearest_others`; :mod:`rlns.algorithms.neighbour_kernels`).
 """
 
 from __future__ import annotations
@@ -37,7 +38,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from rlns.algorithms.base import Algorithm, State, Task, clip_to_bounds
-from rlns.algorithms.kernel_path import crowding_kernels
+from rlns.algorithms.kernel_path import neighbour_kernels
 from rlns.errors import ConfigError
 from rlns.params import in_range, param
 
@@ -129,8 +130,13 @@ def nearest_others(tree: cKDTree, X: np.ndarray, m: int) -> np.ndarray:
     the ``m`` returned, the farthest of the row is dropped instead.
     """
     n = len(X)
-    _, idx = tree.query(X, k=m)
-    idx = idx.reshape(n, m)
+    compiled = neighbour_kernels()
+    if compiled is None or X.shape[1] < compiled.NEAREST_MIN_DIM:
+        idx = tree.query(X, k=m)[1].reshape(n, m)
+    else:  # the tree's rows in the tree's order, the tree asked only where ties could reorder them
+        idx, clear = compiled.nearest_all_pairs(X, X, m, True)
+        if not clear.all():
+            idx[~clear] = tree.query(X[~clear], k=m)[1].reshape(-1, m)
     is_self = idx == np.arange(n)[:, None]
     is_self[~is_self.any(axis=1), -1] = True
     return idx[~is_self].reshape(n, m - 1)
@@ -188,8 +194,8 @@ def nearest_individuals(X: np.ndarray, V: np.ndarray, tree: cKDTree | None = Non
     """The row of ``X`` nearest each row of ``V``, as ``cKDTree(X).query(V, k=1)`` answers
     (``tree``: that tree, if built). Once the compiled kernels are taken
     (:mod:`rlns.algorithms.kernel_path`), every pair is compared in a compiled loop and the
-    tree is asked only for the trials with a (near) tie (:mod:`rlns.algorithms.crowding_kernels`)."""
-    compiled = crowding_kernels()
+    tree is asked only for the trials with a (near) tie (:mod:`rlns.algorithms.neighbour_kernels`)."""
+    compiled = neighbour_kernels()
     if compiled is None:
         return (tree or cKDTree(X)).query(V, k=1)[1]
     nearest, clear = compiled.nearest_rows(X, V)

@@ -1,6 +1,6 @@
 """Compiled (numba) loops of HillVallEA's hot paths: one AMaLGaM-Univariate generation of
-many small searches, the greedy farthest-point selection of a sample, and the nearest
-earlier samples of a new sample's candidates.
+many small searches and the greedy farthest-point selection of a sample (and, from
+:mod:`rlns.algorithms.neighbour_kernels`, the nearest earlier samples of new candidates).
 
 HillVallEA runs a handful of searches of 8-40 members each; as numpy array operations a
 generation is about a hundred calls of a microsecond each, more than the evaluations of
@@ -19,6 +19,7 @@ import numba
 import numpy as np
 
 from rlns.algorithms import hillvallea_numpy
+from rlns.algorithms.neighbour_kernels import NEAREST_MIN_DIM, nearest_all_pairs
 
 PAIRWISE_BLOCK = 128  # numpy's PW_BLOCKSIZE
 jit = numba.njit(cache=True, nogil=True)
@@ -351,79 +352,18 @@ def farthest_points(Y: np.ndarray, n: int, first: int) -> np.ndarray:
     return chosen
 
 
-NEAREST_CHUNK = 512  # sample points measured at a time, stored together
-NEAREST_QUERY_BLOCK = 32  # query points measured against each chunk while it is in cache
-NEAREST_MIN_DIM = 8  # below, scipy's k-d tree answers faster (measured: runners/benchmarks/nearest_samples.py)
-CLEAR_MARGIN = 1e-9  # relative gap between the k-th and (k+1)-th smallest squared distance
-
-
 def nearest_samples(P: np.ndarray, Q: np.ndarray, k: int) -> np.ndarray:
     """As :func:`rlns.algorithms.hillvallea_numpy.nearest_samples`: the ``k`` rows of ``P``
-    nearest each row of ``Q``, each row of the answer the same *set* as scipy's k-d tree
-    gives (in ascending distance, but near-equal distances in either order). From
-    ``NEAREST_MIN_DIM`` dimensions by comparing every pair (:func:`_nearest_all_pairs`), the
-    rows it reports near a tie and lower dimensions by the tree."""
+    nearest each row of ``Q``, each row the same *set* as scipy's k-d tree gives. From
+    ``NEAREST_MIN_DIM`` dimensions by comparing every pair
+    (:func:`rlns.algorithms.neighbour_kernels.nearest_all_pairs`); the rows it reports near
+    a tie at the ``k``-th, and lower dimensions, by the tree."""
     if P.shape[1] < NEAREST_MIN_DIM:
         return hillvallea_numpy.nearest_samples(P, Q, k)
-    nearest, clear = _nearest_all_pairs(P, Q, k)
+    nearest, clear = nearest_all_pairs(P, Q, k, False)
     if not clear.all():
         nearest[~clear] = hillvallea_numpy.nearest_samples(P, Q[~clear], k)
     return nearest
-
-
-@jit
-def _insert(top_d: np.ndarray, top_i: np.ndarray, v: float, i: int) -> None:
-    """Put ``(v, i)`` into the ascending ``top_d`` (its last value falls out)."""
-    j = len(top_d) - 1
-    while j > 0 and top_d[j - 1] > v:
-        top_d[j], top_i[j] = top_d[j - 1], top_i[j - 1]
-        j -= 1
-    top_d[j], top_i[j] = v, i
-
-
-@jit
-def _nearest_all_pairs(P: np.ndarray, Q: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
-    """For each row of ``Q``: the ``k`` rows of ``P`` at the smallest squared distances, and
-    whether that set is clear of a (near) tie: the ``(k + 1)``-th smallest exceeds the
-    ``k``-th by a relative ``CLEAR_MARGIN``, far above the rounding of a ``d``-term sum in
-    any order, so a clear row's set is the k-d tree's whatever order it sums in.
-
-    Every pair is measured, the points in SIMD lanes; ``P`` is copied in chunks of
-    ``NEAREST_CHUNK`` points, each chunk's coordinates together (a plain transpose puts a
-    chunk's rows a power-of-two stride apart, onto the same cache sets: 5x slower), and
-    each chunk serves a block of queries while it is in cache. In 10-20 dimensions a k-d
-    tree prunes little of HillVallEA's uniform samples and answers several times slower."""
-    n, d = P.shape
-    B = NEAREST_CHUNK
-    chunks = (n + B - 1) // B
-    PB = np.empty((chunks, d, B))
-    for i in range(n):
-        for c in range(d):
-            PB[i // B, c, i % B] = P[i, c]
-    keep = min(k + 1, n)
-    top_d = np.full((len(Q), keep), np.inf)
-    top_i = np.zeros((len(Q), keep), np.int64)
-    dist = np.empty(B)
-    for q0 in range(0, len(Q), NEAREST_QUERY_BLOCK):
-        for b in range(chunks):
-            w, chunk = min(B, n - b * B), PB[b]
-            for r in range(q0, min(len(Q), q0 + NEAREST_QUERY_BLOCK)):
-                for i in range(w):
-                    t = chunk[0, i] - Q[r, 0]
-                    dist[i] = t * t
-                for c in range(1, d):
-                    for i in range(w):
-                        t = chunk[c, i] - Q[r, c]
-                        dist[i] += t * t
-                bound = top_d[r, keep - 1]
-                for i in range(w):
-                    if dist[i] < bound:
-                        _insert(top_d[r], top_i[r], dist[i], b * B + i)
-                        bound = top_d[r, keep - 1]
-    clear = np.empty(len(Q), np.bool_)
-    for r in range(len(Q)):
-        clear[r] = keep == k or top_d[r, k] > top_d[r, k - 1] * (1.0 + CLEAR_MARGIN)
-    return top_i[:, :k].copy(), clear
 
 
 def _signatures() -> dict:
@@ -435,7 +375,6 @@ def _signatures() -> dict:
         estimate_and_sample: (f3, f2, f2, f2, f1, i1, i1, f2, f3, f1, f1, i, f, f, f1),
         select_and_adapt: (f2, f1, f2, f2, f1, f1, i1, f3, f2, b1, i1, f3, f2, i, i, f, f, f, f, f),
         farthest_points: (f2, i, i),
-        _nearest_all_pairs: (f2, f2, i),
     }
 
 

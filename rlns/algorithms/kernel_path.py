@@ -1,10 +1,10 @@
 """Which formulation of the hot loops a run takes: the compiled numba kernels (HillVallEA's,
 :mod:`rlns.algorithms.hillvallea_kernels`; the crowding replacement's nearest individual,
-:mod:`rlns.algorithms.crowding_kernels`) once this process has compiled them or loaded
+:mod:`rlns.algorithms.neighbour_kernels`) once this process has compiled them or loaded
 them from numba's cache (:func:`use_compiled`; :func:`rlns.warmup.warm_up` calls it, and
 ``rlns-run`` calls that before each run's clock), else the numpy formulation
 (:mod:`rlns.algorithms.hillvallea_numpy`; scipy's k-d tree for crowding). Both give the same
-numbers bit for bit (tests/test_hillvallea_kernels.py, tests/test_crowding_kernels.py), so
+numbers bit for bit (tests/test_hillvallea_kernels.py, tests/test_neighbour_kernels.py), so
 the choice changes only the time: a process that never warms up never imports the kernels
 nor compiles (issue 21: the first ``find_optima`` call in a fresh install spent 27 s CPU
 compiling; the numpy path takes about as long as the compiled one on ``find_optima``'s
@@ -19,7 +19,7 @@ from types import ModuleType
 from rlns.algorithms import hillvallea_numpy
 
 _compiled: ModuleType | None = None
-_crowding: ModuleType | None = None
+_neighbour: ModuleType | None = None
 
 
 def kernels() -> ModuleType:
@@ -28,22 +28,22 @@ def kernels() -> ModuleType:
     return hillvallea_numpy if _compiled is None else _compiled
 
 
-def crowding_kernels() -> ModuleType | None:
+def neighbour_kernels() -> ModuleType | None:
     """The compiled crowding kernels, or None on the numpy path (scipy's k-d tree)."""
-    return _crowding
+    return _neighbour
 
 
 def use_compiled() -> None:
     """Compile (or load from numba's cache) the kernels and take them from now on."""
-    global _compiled, _crowding
-    from rlns.algorithms import crowding_kernels, hillvallea_kernels
+    global _compiled, _neighbour
+    from rlns.algorithms import neighbour_kernels, hillvallea_kernels
 
     hillvallea_kernels.compile_all()
-    crowding_kernels.compile_all()
-    _compiled, _crowding = hillvallea_kernels, crowding_kernels
+    neighbour_kernels.compile_all()
+    _compiled, _neighbour = hillvallea_kernels, neighbour_kernels
 
 
 def use_numpy() -> None:
     """Take the numpy formulation from now on (tests compare the two paths)."""
-    global _compiled, _crowding
-    _compiled = _crowding = None
+    global _compiled, _neighbour
+    _compiled = _neighbour = None

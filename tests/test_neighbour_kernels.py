@@ -1,6 +1,8 @@
-"""The crowding replacement's compiled nearest-individual search answers as scipy's k-d
-tree does (rlns/algorithms/crowding_kernels.py), ties and near ties included, so CDE and
-CrowdingDE runs give the same numbers on either path (rlns/algorithms/kernel_path.py)."""
+"""The compiled nearest-neighbour searches answer as scipy's k-d tree does
+(rlns/algorithms/neighbour_kernels.py), ties and near ties included: the crowding
+replacement's nearest individual and CDE's ordered neighbourhoods, so CDE and CrowdingDE
+runs give the same numbers on either path (rlns/algorithms/kernel_path.py). HillVallEA's
+use of the k-nearest kernel (as sets) is tested in tests/test_hillvallea_kernels.py."""
 
 from __future__ import annotations
 
@@ -8,8 +10,8 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from rlns.algorithms import crowding_kernels, kernel_path
-from rlns.algorithms.cde import CDE, nearest_individuals
+from rlns.algorithms import neighbour_kernels, kernel_path
+from rlns.algorithms.cde import CDE, nearest_individuals, nearest_others
 from rlns.algorithms.crowding_de import CrowdingDE
 from rlns.optimize import minimize
 from rlns.problems.cec2013 import make
@@ -40,7 +42,7 @@ def test_ties_are_left_to_the_tree(compiled):
     g = np.arange(6.0)
     X = np.array(np.meshgrid(g, g, indexing="ij")).reshape(2, -1).T[np.random.default_rng(1).permutation(36)]
     V = np.array(np.meshgrid(g[:-1] + 0.5, g[:-1] + 0.5, indexing="ij")).reshape(2, -1).T
-    first_row, clear = crowding_kernels.nearest_rows(X, V)
+    first_row, clear = neighbour_kernels.nearest_rows(X, V)
     assert not clear.any()
     tree = _tree(X, V)
     assert (first_row != tree).any()  # the case exists: a first-of-equals answer would differ
@@ -51,13 +53,35 @@ def test_near_ties_and_duplicates_are_left_to_the_tree(compiled):
     """0.4 is 0.1 from 0.3 and 0.5 but for rounding; 0.9 is held twice; NaN has no nearest."""
     X = np.array([[0.3], [0.5], [0.9], [0.9]])
     V = np.array([[0.4], [0.9], [0.2], [0.6], [np.nan]])
-    _, clear = crowding_kernels.nearest_rows(X, V)
+    _, clear = neighbour_kernels.nearest_rows(X, V)
     assert clear.tolist() == [False, False, True, True, False]
     assert np.array_equal(nearest_individuals(X, V[:-1]), _tree(X, V[:-1]))
 
 
+@pytest.mark.parametrize("d", [neighbour_kernels.NEAREST_MIN_DIM, 20])
+@pytest.mark.parametrize("m", [4, 50])
+def test_neighbourhoods_are_the_trees_rows_in_its_order(d, m, compiled):
+    """CDE's (NC1) neighbourhoods from the ordered kernel are the tree's rows, order
+    included, on 1 000 points of which 200 are held twice and 300 lie in tight clusters (as
+    late in a run): exactly the rows whose ``m + 1`` nearest (tree distances) have two
+    within ``CLEAR_MARGIN`` of each other are unclear, and those go to the tree."""
+    rng = np.random.default_rng(d + m)
+    base = rng.random((500, d))
+    tight = rng.random((3, d))[rng.integers(3, size=300)] + 1e-6 * rng.standard_normal((300, d))
+    X = np.vstack([base, base[:200], tight])[rng.permutation(1000)]
+    tree = cKDTree(X)
+    _, clear = neighbour_kernels.nearest_all_pairs(X, X, m, True)
+    square = np.asarray(tree.query(X, k=m + 1)[0]) ** 2  # the kernel compares squared distances
+    tied = (square[:, 1:] <= square[:, :-1] * (1 + neighbour_kernels.CLEAR_MARGIN)).any(axis=1)
+    assert 150 <= tied.sum() <= 800 and np.array_equal(~clear, tied)
+    kernel_path.use_numpy()
+    expected = nearest_others(tree, X, m)
+    kernel_path.use_compiled()
+    assert np.array_equal(nearest_others(tree, X, m), expected)
+
+
 @pytest.mark.parametrize("algorithm", [CDE, CrowdingDE])
-@pytest.mark.parametrize("function, evaluations", [(1, 50_000), (6, 20_000), (12, 10_000)])
+@pytest.mark.parametrize("function, evaluations", [(1, 50_000), (6, 20_000), (12, 10_000), (18, 20_000)])
 def test_runs_give_the_same_numbers_on_both_paths(algorithm, function, evaluations, cec2013_data_dir):
     """Seeded runs; on F1 (1-D) CDE's population converges onto few optima, and some 4 000
     of its 80 000 nearest-individual questions are (near) ties left to the tree."""
