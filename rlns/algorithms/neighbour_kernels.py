@@ -27,22 +27,29 @@ jit = numba.njit(cache=True, nogil=True)
 
 
 @jit
+def _squared_distances(points: np.ndarray, q: np.ndarray, w: int, out: np.ndarray) -> None:
+    """``out[:w]``: the squared distances to ``q`` of the first ``w`` columns of ``points``
+    (d, m), summed over the coordinates in turn, the points in SIMD lanes."""
+    for i in range(w):
+        t = points[0, i] - q[0]
+        out[i] = t * t
+    for c in range(1, points.shape[0]):
+        for i in range(w):
+            t = points[c, i] - q[c]
+            out[i] += t * t
+
+
+@jit
 def nearest_rows(X: np.ndarray, V: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """For each row of ``V``: the row of ``X`` at the smallest squared Euclidean distance
     (the first of equals) and whether that answer is clear of a (near) tie."""
-    n, d = X.shape
+    n = len(X)
     XT = np.ascontiguousarray(X.T)
     dist = np.empty(n)
     nearest = np.empty(len(V), np.int64)
     clear = np.empty(len(V), np.bool_)
     for r in range(len(V)):
-        for i in range(n):
-            t = XT[0, i] - V[r, 0]
-            dist[i] = t * t
-        for c in range(1, d):
-            for i in range(n):
-                t = XT[c, i] - V[r, c]
-                dist[i] += t * t
+        _squared_distances(XT, V[r], n, dist)
         best = 0
         for i in range(1, n):
             if dist[i] < dist[best]:
@@ -138,13 +145,7 @@ def nearest_all_pairs(P: np.ndarray, Q: np.ndarray, k: int, ordered: bool) -> tu
         for b in range(chunks):
             w, chunk = min(B, n - b * B), PB[b]
             for r in range(q0, min(len(Q), q0 + NEAREST_QUERY_BLOCK)):
-                for i in range(w):
-                    t = chunk[0, i] - Q[r, 0]
-                    dist[i] = t * t
-                for c in range(1, d):
-                    for i in range(w):
-                        t = chunk[c, i] - Q[r, c]
-                        dist[i] += t * t
+                _squared_distances(chunk, Q[r], w, dist)
                 bound = top_d[r, keep - 1]
                 filled = bound < np.inf
                 if not filled and w >= 2 * keep:
