@@ -19,7 +19,7 @@ import numba
 import numpy as np
 
 from rlns.algorithms import hillvallea_numpy
-from rlns.algorithms.neighbour_kernels import NEAREST_MIN_DIM, nearest_all_pairs
+from rlns.algorithms.neighbour_kernels import NEAREST_MIN_DIM, nearest_all_pairs, squared_distances
 
 PAIRWISE_BLOCK = 128  # numpy's PW_BLOCKSIZE
 jit = numba.njit(cache=True, nogil=True)
@@ -262,13 +262,7 @@ def _block_distances(block: np.ndarray, p: np.ndarray, w: int, R: np.ndarray, re
             res[i] = _pairwise(sq, 0, d)
         return
     if d < 8:
-        for i in range(w):
-            t = block[0, i] - p[0]
-            res[i] = t * t
-        for c in range(1, d):
-            for i in range(w):
-                t = block[c, i] - p[c]
-                res[i] += t * t
+        squared_distances(block, p, w, res)
         return
     for c in range(8):
         for i in range(w):

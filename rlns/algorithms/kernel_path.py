@@ -1,6 +1,6 @@
 """Which formulation of the hot loops a run takes: the compiled numba kernels (HillVallEA's,
-:mod:`rlns.algorithms.hillvallea_kernels`; the crowding replacement's nearest individual,
-:mod:`rlns.algorithms.neighbour_kernels`) once this process has compiled them or loaded
+:mod:`rlns.algorithms.hillvallea_kernels`; the nearest-neighbour searches of crowding and
+CDE's neighbourhoods, :mod:`rlns.algorithms.neighbour_kernels`) once this process has compiled them or loaded
 them from numba's cache (:func:`use_compiled`; :func:`rlns.warmup.warm_up` calls it, and
 ``rlns-run`` calls that before each run's clock), else the numpy formulation
 (:mod:`rlns.algorithms.hillvallea_numpy`; scipy's k-d tree for crowding). Both give the same
@@ -29,7 +29,8 @@ def kernels() -> ModuleType:
 
 
 def neighbour_kernels() -> ModuleType | None:
-    """The compiled crowding kernels, or None on the numpy path (scipy's k-d tree)."""
+    """The compiled nearest-neighbour searches (CDE's and CrowdingDE's), or None on the
+    numpy path (scipy's k-d tree)."""
     return _neighbour
 
 

@@ -27,7 +27,7 @@ jit = numba.njit(cache=True, nogil=True)
 
 
 @jit
-def _squared_distances(points: np.ndarray, q: np.ndarray, w: int, out: np.ndarray) -> None:
+def squared_distances(points: np.ndarray, q: np.ndarray, w: int, out: np.ndarray) -> None:
     """``out[:w]``: the squared distances to ``q`` of the first ``w`` columns of ``points``
     (d, m), summed over the coordinates in turn, the points in SIMD lanes."""
     for i in range(w):
@@ -49,7 +49,7 @@ def nearest_rows(X: np.ndarray, V: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     nearest = np.empty(len(V), np.int64)
     clear = np.empty(len(V), np.bool_)
     for r in range(len(V)):
-        _squared_distances(XT, V[r], n, dist)
+        squared_distances(XT, V[r], n, dist)
         best = 0
         for i in range(1, n):
             if dist[i] < dist[best]:
@@ -100,10 +100,11 @@ def _select(v: np.ndarray, ix: np.ndarray, n: int, k: int) -> None:
 
 
 @jit
-def _class_bound(dist: np.ndarray, w: int, keep: int, minima: np.ndarray) -> float:
-    """An upper bound of the ``keep``-th smallest of ``dist[:w]`` (``w >= 2 keep``): the
-    ``keep``-th smallest of the minima of ``2 keep`` index classes (any ``keep`` values
-    bound it), found in two passes over ``w`` values instead of a sort."""
+def class_bound(dist: np.ndarray, w: int, keep: int, minima: np.ndarray) -> float:
+    """An upper bound of the ``keep``-th smallest of ``dist[:w]``: the ``keep``-th smallest
+    of the minima of the ``len(minima)`` index classes ``i mod len(minima)`` (any ``keep``
+    values bound it; a class without values counts as +inf), found in two passes over the
+    ``w`` values instead of a sort. ``nearest_all_pairs`` takes ``2 keep`` classes."""
     C = len(minima)
     minima[:] = np.inf
     full = w - w % C
@@ -128,7 +129,7 @@ def nearest_all_pairs(P: np.ndarray, Q: np.ndarray, k: int, ordered: bool) -> tu
     ``NEAREST_CHUNK`` points, each chunk's coordinates together (a plain transpose puts a
     chunk's rows a power-of-two stride apart, onto the same cache sets: 5x slower), and
     each chunk serves a block of queries while it is in cache. A row's first chunk is cut
-    down by :func:`_class_bound` before the best ``k + 1`` are selected and sorted."""
+    down by :func:`class_bound` before the best ``k + 1`` are selected and sorted."""
     n, d = P.shape
     B = NEAREST_CHUNK
     chunks = (n + B - 1) // B
@@ -145,11 +146,11 @@ def nearest_all_pairs(P: np.ndarray, Q: np.ndarray, k: int, ordered: bool) -> tu
         for b in range(chunks):
             w, chunk = min(B, n - b * B), PB[b]
             for r in range(q0, min(len(Q), q0 + NEAREST_QUERY_BLOCK)):
-                _squared_distances(chunk, Q[r], w, dist)
+                squared_distances(chunk, Q[r], w, dist)
                 bound = top_d[r, keep - 1]
                 filled = bound < np.inf
                 if not filled and w >= 2 * keep:
-                    bound = _class_bound(dist, w, keep, minima)
+                    bound = class_bound(dist, w, keep, minima)
                 pool = 0  # the row's best so far and the chunk's values under the bound
                 for j in range(keep):
                     if top_d[r, j] < np.inf:

@@ -26,6 +26,7 @@ import time
 import numba
 import numpy as np
 
+from rlns.algorithms.neighbour_kernels import class_bound, squared_distances
 from rlns.operators.neighbourhood import nearest
 
 N, K, REPEATS = 1000, 40, 10
@@ -84,25 +85,15 @@ def _tree_order_square(X: np.ndarray, a: int, q: np.ndarray) -> float:
 def candidates(X: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Distance-sorted k nearest of every row by the filter described above, and whether
     each row is clear of ties (else the tree would answer it)."""
-    n, d = X.shape
+    n = len(X)
     XT = np.ascontiguousarray(X.T)
-    classes = min(n, 2 * (k + 1))
-    s, low = np.empty(n), np.empty(classes)
+    s, low = np.empty(n), np.empty(2 * (k + 1))
     picked, exact = np.empty(n, np.int64), np.empty(n)
     index, square, clear = np.empty((n, k), np.int64), np.empty((n, k)), np.empty(n, np.bool_)
     for r in range(n):
         q = X[r]
-        for p in range(n):
-            t = XT[0, p] - q[0]
-            s[p] = t * t
-        for c in range(1, d):
-            for p in range(n):
-                t = XT[c, p] - q[c]
-                s[p] += t * t
-        low[:] = np.inf
-        for p in range(n):
-            low[p % classes] = min(low[p % classes], s[p])
-        bound = np.partition(low, k)[k] * (1.0 + 1e-12)
+        squared_distances(XT, q, n, s)
+        bound = class_bound(s, n, k + 1, low) * (1.0 + 1e-12)
         m = 0
         for p in range(n):
             picked[m] = p
