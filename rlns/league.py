@@ -5,6 +5,7 @@ entrants of the competitions and rlns's own league (docs/cec2013.md).
     rlns-league --results results/mine --reference crowd_de --output league_out
     rlns-league --shipped                             # rlns's shipped league beside the published
     rlns-league --scale paper                         # run rlns's league (50 seeds, MaxFEs), then tables
+                                                      # (one campaign: every cell's runs on one pool, rlns.campaign)
     rlns-league --scale quick --algorithms ssa_rlns,cde [--seeds N] [--tables-only]
     rlns-league export-runs results/cec2013 --output rlns/data/league_runs.csv.gz
 
@@ -19,9 +20,7 @@ Writes ``cec2013.md``, ``cec2013.csv`` (every cell and one mean row per entry),
 from __future__ import annotations
 
 import argparse
-import subprocess
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -32,6 +31,7 @@ from rlns import league_data as data
 from rlns.league_data import LEVELS, LeagueInputError, cells_from_runs, published_cells
 from rlns.platform_report import describe_platforms, platform_mixes
 from rlns.results import write_atomic
+from rlns.run_cli import EXIT_INTERRUPTED
 from rlns.problems.cec2013 import FUNCTIONS
 
 ALGORITHMS = [
@@ -51,33 +51,36 @@ def overrides(scale: str, seeds: int | None) -> list[str]:
     return [f"experiment_name={experiment_name(scale)}", *SCALES[scale], *([f"seeds={seeds}"] if seeds else [])]
 
 
-def run_algorithm(algorithm: str, extra: list[str], workers: int, console: Console) -> float:
-    """``+experiment=cec2013`` for one algorithm through ``rlns-run``, in the working
-    directory (its runs go to ``results/<experiment_name>/`` there); wall seconds."""
-    cmd = [sys.executable, "-m", "rlns.run_cli", "-m", "+experiment=cec2013", f"algorithm={algorithm}",
-           f"runner.workers={workers}", *extra]  # fmt: skip
-    console.rule(f"[bold]{algorithm}[/bold]  {' '.join(cmd[3:])}")
-    t0 = time.perf_counter()
-    subprocess.run(cmd, check=True)
-    return time.perf_counter() - t0
-
-
-def cell_hashes(algorithms: list[str], extra: list[str]) -> dict[tuple[str, str], str]:
-    """(problem name, algorithm) -> the config hash of that cell under the current config."""
+def validated_cells(algorithms: list[str], extra: list[str]) -> dict[tuple[str, str], object]:
+    """(problem name, algorithm) -> the validated config (rlns.config.validate) of that cell,
+    composed as ``rlns-run -m +experiment=cec2013 algorithm=<a> <extra>`` composes its job;
+    every cell before any run starts, so that a bad one stops the league at once."""
     from hydra import compose, initialize_config_dir
 
     from rlns.config import validate
-    from rlns.experiment import Cell
     from rlns.run_cli import CONF_DIR
 
     out = {}
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
         for algorithm in algorithms:
             for k in FUNCTIONS:
-                cfg = compose("config", overrides=["+experiment=cec2013", f"algorithm={algorithm}", f"problem.function={k}", *extra])
-                v = validate(cfg)
-                out[(v.problem.name, v.algorithm.name)] = Cell.from_validated(v, {}).hash
+                v = validate(compose("config", overrides=["+experiment=cec2013", f"algorithm={algorithm}", f"problem.function={k}", *extra]))
+                out[(v.problem.name, v.algorithm.name)] = v
     return out
+
+
+def run_league(cells: dict[tuple[str, str], object], hashes: dict[tuple[str, str], str], workers: int, console: Console) -> dict[str, float]:
+    """Every pending run of ``cells`` (validated_cells) as one campaign (rlns.campaign: one
+    pool, no wait between cells) in the working directory (its runs go to
+    ``results/<experiment_name>/`` there); the CPU seconds of each algorithm's runs made."""
+    from rlns.campaign import run_cells
+
+    console.rule(f"[bold]league[/bold]  {len(cells)} cells on {workers} worker{'s' if workers > 1 else ''}")
+    usage = run_cells("league", iter(cells.values()), workers, console, Path.cwd())
+    cpu: dict[str, float] = {}
+    for (_, algorithm), digest in hashes.items():
+        cpu[algorithm] = cpu.get(algorithm, 0.0) + usage.cell_cpu.get(digest, 0.0)
+    return cpu
 
 
 def ranking(cells: pd.DataFrame, means: pd.DataFrame, functions=FUNCTIONS) -> pd.DataFrame:
@@ -286,7 +289,7 @@ def parse(argv: list[str]) -> argparse.Namespace:
     ap.add_argument("--scale", choices=list(SCALES), default=None, help="run rlns's own league at this scale (from a checkout)")
     ap.add_argument("--algorithms", default=",".join(ALGORITHMS), help="with --scale: comma-separated algorithms")
     ap.add_argument("--seeds", type=int, default=None, help="with --scale: override the scale's number of seeds")
-    ap.add_argument("--workers", type=int, default=2, help="with --scale: rlns-run's runner.workers")
+    ap.add_argument("--workers", type=int, default=2, help="with --scale: worker processes of the league's one pool")
     ap.add_argument("--tables-only", action="store_true", help="with --scale: tables from the runs already there")
     return ap.parse_args(argv)
 
@@ -302,10 +305,13 @@ def main(argv: list[str] | None = None) -> int:
     except LeagueInputError as err:
         console.print(str(err), markup=False, highlight=False, soft_wrap=True)
         return err.status
+    except KeyboardInterrupt:  # the workers are stopped by then; finished runs are in their files
+        console.print("interrupted: every finished run is saved; rerun the same command to resume")
+        return EXIT_INTERRUPTED
     for name, content in files.items():
         write_atomic(out / name, content)
     for algorithm, seconds in timings.items():
-        console.print(f"{algorithm}: {seconds / 60:.1f} min")
+        console.print(f"{algorithm}: {seconds / 60:.1f} min CPU of its runs made")
     console.print(f"wrote {', '.join(str(out / n) for n in files)}", markup=False, highlight=False, soft_wrap=True)
     return 0
 
@@ -353,18 +359,22 @@ def _scale_runs(args: argparse.Namespace, console: Console) -> tuple[pd.DataFram
     """rlns's league at ``--scale``: run it (unless ``--tables-only``) from the working
     directory, then its runs of the current config (cell hashes) under results/."""
     from rlns.catalogue import algorithm_names
+    from rlns.experiment import Cell
 
     algorithms = [a for a in args.algorithms.split(",") if a]
     known = algorithm_names()  # rlns's own and the installed plug-ins (rlns.plugins)
     unknown = sorted(set(algorithms) - set(known))
     if unknown or not algorithms:
         raise LeagueInputError(f"--algorithms: unknown {unknown or 'none given'}; allowed: {', '.join(known)}", status=2)
+    if args.workers < 1:
+        raise LeagueInputError(f"--workers: {args.workers}; allowed: a whole number >= 1", status=2)
     extra = overrides(args.scale, args.seeds)
     try:
-        hashes = cell_hashes(algorithms, extra)
+        cells = validated_cells(algorithms, extra)
     except ValueError as err:
         raise LeagueInputError(str(err).splitlines()[0], status=2) from None
-    timings = {} if args.tables_only else {a: run_algorithm(a, extra, args.workers, console) for a in algorithms}
+    hashes = {key: Cell.from_validated(v, {}).hash for key, v in cells.items()}
+    timings = {} if args.tables_only else run_league(cells, hashes, args.workers, console)
     folder = Path("results") / experiment_name(args.scale)
     if not folder.is_dir():
         raise LeagueInputError(f"{folder}: no runs of the {args.scale} league here (run it without --tables-only)")

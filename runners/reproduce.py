@@ -32,6 +32,7 @@ from rich.console import Console
 from rich.markup import escape
 
 from rlns.analysis import cell_criteria, instance_conflicts, instance_identity, instance_label, load_runs
+from rlns.campaign import Usage
 from rlns.experiment import provenance
 from rlns.platform_report import COLUMNS as PLATFORM_COLUMNS
 from rlns.run_cli import EXIT_INTERRUPTED
@@ -40,7 +41,6 @@ from rlns.analyze_cli import write_atomic
 from runners.figures import make_figures
 from runners import reproduce_runs
 from runners.paper import IK_COLUMNS, SCALES, TABLES, TableSpec, cell_hash, scale_overrides
-from runners.reproduce_runs import Usage
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = Path(__file__).resolve().parent / "reference" / "paper_tables.csv"

@@ -16,11 +16,12 @@ import pyarrow.parquet as pq
 import pytest
 from hydra import compose, initialize_config_dir
 
-from rlns import league, league_data, league_stats
+from rlns import executors, league, league_data, league_stats
 from rlns.config import validate
 from rlns.errors import DataError
 from rlns.optimize import minimize
 from rlns.run_cli import CONF_DIR, run
+from tests.test_reproduce_runs import ROW, _rows
 
 NO_MEANS = pd.DataFrame(columns=["entry", "kind", "mean_PR", "source"])
 
@@ -340,11 +341,36 @@ def test_bad_options_are_refused(user_results, tmp_path, capsys):
     _refused(capsys, tmp_path, [str(user_results), "--scale", "quick"], 2, "give exactly one of")
     _refused(capsys, tmp_path, [str(user_results), "--reference", "nope"], 2, "--reference: 'nope' has no per-run data")
     _refused(capsys, tmp_path, ["--scale", "quick", "--algorithms", "nope", "--tables-only"], 2, "--algorithms: unknown ['nope']")
+    _refused(capsys, tmp_path, ["--scale", "quick", "--algorithms", "cde", "--workers", "0"], 2, "--workers: 0; allowed: a whole number >= 1")
 
 
 def test_tables_only_without_runs_says_so(cec2013_data_dir, tmp_path, capsys, monkeypatch):
     monkeypatch.chdir(tmp_path)
     _refused(capsys, tmp_path, ["--scale", "quick", "--algorithms", "cde", "--tables-only"], 1, "no runs of the quick league here")
+
+
+def test_the_league_scale_writes_the_files_rlns_run_writes_in_one_pool_and_resumes(cec2013_data_dir, tmp_path, monkeypatch, capsys):
+    # F1 and F6 of two entries at the quick scale: one campaign on two workers, then again
+    monkeypatch.setattr(league, "FUNCTIONS", [1, 6])
+    (tmp_path / "league").mkdir()
+    monkeypatch.chdir(tmp_path / "league")
+    argv = ["--scale", "quick", "--algorithms", "random_search,cde", "--no-figure"]
+    try:
+        assert league.main(argv) == 0
+        first = capsys.readouterr().out
+        assert league.main(argv) == 0
+        again = capsys.readouterr().out
+    finally:
+        executors._close_pool()
+    assert "league: 4 cells, 8 runs made, 0 reused" in first and "league: 4 cells, 0 runs made, 8 reused" in again
+    assert "cde: " in first and "min CPU of its runs made" in first
+    _run_cells(tmp_path / "cli", "cec2013_quick", ["random_search", "cde"], [1, 6], "seeds=2", "budget.evaluations=20000")
+    ours, theirs = _rows(tmp_path / "league" / "results" / "cec2013_quick"), _rows(tmp_path / "cli" / "cec2013_quick")
+    assert len(ours) == 8 and ours.file.tolist() == theirs.file.tolist()  # the same cells and seeds
+    for column in ROW:
+        assert ours[column].map(repr).tolist() == theirs[column].map(repr).tolist(), column  # to the bit
+    cells = pd.read_csv(tmp_path / "league" / "results" / "quick_tables" / "cec2013.csv")
+    assert set(cells.loc[(cells["entry"] == "cde") & (cells["function"] != "mean"), "function"]) == {"1", "6"}
 
 
 def test_the_league_scale_counts_only_the_cells_of_the_current_config(user_results, tmp_path, monkeypatch):
