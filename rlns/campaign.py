@@ -27,8 +27,9 @@ from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
 from rlns import executors
-from rlns.errors import DataFallbackWarning
+from rlns.errors import ConfigError, DataFallbackWarning
 from rlns.experiment import Cell, CellLock, cell_folder, execute_run, pending_seeds, provenance, remove_stale_temporaries
+from rlns.platform_info import check_portable, portable_requested
 from rlns.results import run_path
 
 
@@ -63,7 +64,9 @@ def plan(configs: Iterator, base: Path, locks: contextlib.ExitStack, usage: Usag
     yields (:func:`rlns.config.validate`; a relative ``runner.results_dir`` taken from
     ``base``), one cell at a time, each cell locked (held in ``locks``) before its pending
     seeds are read, as ``rlns-run`` does. A data-fallback warning of a config's validation
-    is printed once, as ``rlns-run`` prints it."""
+    is printed once, as ``rlns-run`` prints it; a portable run (``runner.portable``,
+    ``RLNS_PORTABLE=1``) needs this process started with the pins (ConfigError otherwise:
+    rlns.platform_info.check_portable)."""
     commit = provenance()
     while True:
         with warnings.catch_warnings(record=True) as caught:
@@ -73,6 +76,11 @@ def plan(configs: Iterator, base: Path, locks: contextlib.ExitStack, usage: Usag
             console.print("[bold yellow]warning:[/bold yellow]", escape(text), soft_wrap=True)
         if v is None:
             return
+        if v.runner.portable or portable_requested([]):
+            try:
+                check_portable()
+            except RuntimeError as err:
+                raise ConfigError("runner.portable", str(err)) from None
         results_dir = Path(v.runner.results_dir)
         results_dir = str(results_dir if results_dir.is_absolute() else base / results_dir)
         cell = dataclasses.replace(Cell.from_validated(v, commit), results_dir=results_dir)

@@ -29,6 +29,7 @@ from rich.console import Console
 
 from rlns import league_data as data
 from rlns.league_data import LEVELS, LeagueInputError, cells_from_runs, published_cells
+from rlns.platform_info import exec_portable, portable_requested
 from rlns.platform_report import describe_platforms, platform_mixes
 from rlns.results import write_atomic
 from rlns.run_cli import EXIT_INTERRUPTED
@@ -74,9 +75,17 @@ def run_league(cells: dict[tuple[str, str], object], hashes: dict[tuple[str, str
     pool, no wait between cells) in the working directory (its runs go to
     ``results/<experiment_name>/`` there); the CPU seconds of each algorithm's runs made."""
     from rlns.campaign import run_cells
+    from rlns.errors import ConfigError
+    from rlns.experiment import ExperimentLocked
+    from rlns.results import ResultFileError
 
     console.rule(f"[bold]league[/bold]  {len(cells)} cells on {workers} worker{'s' if workers > 1 else ''}")
-    usage = run_cells("league", iter(cells.values()), workers, console, Path.cwd())
+    try:
+        usage = run_cells("league", iter(cells.values()), workers, console, Path.cwd())
+    except ConfigError as err:
+        raise LeagueInputError(str(err), status=2) from None
+    except (ExperimentLocked, ResultFileError) as err:  # as rlns-run: another process writes a cell, or a bad file
+        raise LeagueInputError(str(err), status=3) from None
     cpu: dict[str, float] = {}
     for (_, algorithm), digest in hashes.items():
         cpu[algorithm] = cpu.get(algorithm, 0.0) + usage.cell_cpu.get(digest, 0.0)
@@ -299,6 +308,8 @@ def main(argv: list[str] | None = None) -> int:
     if argv[:1] == ["export-runs"]:
         return export_runs(argv[1:])
     args = parse(argv)
+    if args.scale is not None and not args.tables_only and portable_requested([]):
+        exec_portable(["-m", "rlns.league", *argv])  # RLNS_PORTABLE=1: restarted with the pins, as rlns-run is
     console = Console()
     try:
         files, out, timings = _tables(args, console)

@@ -373,6 +373,24 @@ def test_the_league_scale_writes_the_files_rlns_run_writes_in_one_pool_and_resum
     assert set(cells.loc[(cells["entry"] == "cde") & (cells["function"] != "mean"), "function"]) == {"1", "6"}
 
 
+def test_a_portable_league_restarts_with_the_pins_and_never_runs_without_them(cec2013_data_dir, tmp_path, monkeypatch, capsys):
+    # RLNS_PORTABLE=1: the league restarts itself with the pins, as rlns-run does (the exec
+    # recorded here); a process without them (the restart faked) stops before any run
+    from rlns.platform_info import PORTABLE_ENV, PORTABLE_FLAG
+
+    restarts = []
+    monkeypatch.setattr(league, "exec_portable", restarts.append)
+    monkeypatch.setattr(league, "FUNCTIONS", [1])
+    monkeypatch.setenv(PORTABLE_FLAG, "1")
+    monkeypatch.delenv(next(iter(PORTABLE_ENV)), raising=False)
+    monkeypatch.chdir(tmp_path)
+    argv = ["--scale", "quick", "--algorithms", "random_search", "--no-figure"]
+    assert league.main(argv) == 2
+    assert restarts == [["-m", "rlns.league", *argv]]
+    assert "runner.portable: runner.portable=true needs a process started with" in capsys.readouterr().out
+    assert not list(tmp_path.rglob("seed=*.parquet"))
+
+
 def test_the_league_scale_counts_only_the_cells_of_the_current_config(user_results, tmp_path, monkeypatch):
     # runs of +experiment=cec2013 at the quick scale's experiment name, one at another budget
     monkeypatch.chdir(tmp_path)
