@@ -33,7 +33,9 @@ from rich.markup import escape
 
 from rlns.analysis import cell_criteria, instance_conflicts, instance_identity, instance_label, load_runs
 from rlns.campaign import Usage
+from rlns.errors import ConfigError
 from rlns.experiment import provenance
+from rlns.platform_info import exec_portable, portable_requested
 from rlns.platform_report import COLUMNS as PLATFORM_COLUMNS
 from rlns.run_cli import EXIT_INTERRUPTED
 from rlns.platform_report import describe_platforms, platform_mixes
@@ -120,6 +122,8 @@ def main(argv: list[str] | None = None) -> int:
         "--allow-dirty", action="store_true", help="run from a tree with uncommitted changes (rows name <commit>-dirty)"
     )
     args = parser.parse_args(argv)
+    if not args.skip_runs and portable_requested([]):  # RLNS_PORTABLE=1: restarted with the pins, as rlns-run is
+        exec_portable(["-m", "runners.reproduce", *(sys.argv[1:] if argv is None else argv)])
     console = Console()
     commit = provenance()["git_commit"]
     if not args.skip_runs and commit.endswith("-dirty") and not args.allow_dirty:
@@ -139,6 +143,9 @@ def main(argv: list[str] | None = None) -> int:
         except KeyboardInterrupt:  # the workers are stopped by then; finished runs are in their files
             console.print("interrupted: every finished run is saved; rerun the same command to resume")
             return EXIT_INTERRUPTED
+        except ConfigError as err:  # runner.portable without the pins: before any run
+            console.print("[bold red]error:[/bold red]", escape(str(err)), soft_wrap=True)
+            return 2
     total = time.perf_counter() - t_start
     results = ROOT / "results" / args.scale
     out = ROOT / "results" / ("tables" if args.scale == "paper" else f"{args.scale}_tables")

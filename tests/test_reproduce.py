@@ -7,6 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from rlns import campaign
 from runners import reproduce
 
 from runners.paper import IK_COLUMNS, TABLES, cell_hash
@@ -85,3 +86,20 @@ def test_an_interrupted_reproduction_says_how_to_resume(monkeypatch, capsys):
     monkeypatch.setattr(reproduce, "run_experiment", interrupted)
     assert reproduce.main(["--scale", "quick", "--tables", "9"]) == 130  # as rlns-run, no traceback
     assert "rerun the same command to resume" in capsys.readouterr().out
+
+
+def test_a_portable_reproduction_restarts_with_the_pins_and_never_runs_without_them(monkeypatch, capsys):
+    # RLNS_PORTABLE=1: restarted with the pins (the exec recorded here); a process without
+    # them (the restart faked) stops with one error before any run (in-process: --workers 1)
+    from rlns.platform_info import PORTABLE_ENV, PORTABLE_FLAG
+
+    restarts = []
+    monkeypatch.setattr(reproduce, "exec_portable", restarts.append)
+    monkeypatch.setattr(reproduce, "provenance", lambda: {"git_commit": "abc123", "package_version": "0"})
+    monkeypatch.setattr(campaign, "timed_run", lambda *a: pytest.fail("a run started without the pins"))
+    monkeypatch.setenv(PORTABLE_FLAG, "1")
+    monkeypatch.delenv(next(iter(PORTABLE_ENV)), raising=False)
+    argv = ["--scale", "quick", "--tables", "9", "--workers", "1"]
+    assert reproduce.main(argv) == 2
+    assert restarts == [["-m", "runners.reproduce", *argv]]
+    assert "runner.portable: runner.portable=true needs a process started with" in capsys.readouterr().out
