@@ -73,7 +73,8 @@ def validated_cells(algorithms: list[str], extra: list[str]) -> dict[tuple[str, 
 def run_league(cells: dict[tuple[str, str], object], hashes: dict[tuple[str, str], str], workers: int, console: Console) -> dict[str, float]:
     """Every pending run of ``cells`` (validated_cells) as one campaign (rlns.campaign: one
     pool, no wait between cells) in the working directory (its runs go to
-    ``results/<experiment_name>/`` there); the CPU seconds of each algorithm's runs made."""
+    ``results/<experiment_name>/`` there); the CPU seconds of the runs made, by algorithm
+    (only those with runs made)."""
     from rlns.campaign import run_cells
     from rlns.errors import ConfigError
     from rlns.experiment import ExperimentLocked
@@ -88,7 +89,8 @@ def run_league(cells: dict[tuple[str, str], object], hashes: dict[tuple[str, str
         raise LeagueInputError(str(err), status=3) from None
     cpu: dict[str, float] = {}
     for (_, algorithm), digest in hashes.items():
-        cpu[algorithm] = cpu.get(algorithm, 0.0) + usage.cell_cpu.get(digest, 0.0)
+        if digest in usage.cell_cpu:
+            cpu[algorithm] = cpu.get(algorithm, 0.0) + usage.cell_cpu[digest]
     return cpu
 
 
@@ -312,7 +314,7 @@ def main(argv: list[str] | None = None) -> int:
         exec_portable(["-m", "rlns.league", *argv])  # RLNS_PORTABLE=1: restarted with the pins, as rlns-run is
     console = Console()
     try:
-        files, out, timings = _tables(args, console)
+        files, out, cpu_made = _tables(args, console)
     except LeagueInputError as err:
         console.print(str(err), markup=False, highlight=False, soft_wrap=True)
         return err.status
@@ -321,14 +323,15 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_INTERRUPTED
     for name, content in files.items():
         write_atomic(out / name, content)
-    for algorithm, seconds in timings.items():
+    for algorithm, seconds in cpu_made.items():
         console.print(f"{algorithm}: {seconds / 60:.1f} min CPU of its runs made")
     console.print(f"wrote {', '.join(str(out / n) for n in files)}", markup=False, highlight=False, soft_wrap=True)
     return 0
 
 
 def _tables(args: argparse.Namespace, console: Console) -> tuple[dict[str, bytes], Path, dict[str, float]]:
-    """Every check and computation before anything is written: (files, folder, timings)."""
+    """Every check and computation before anything is written: (files, folder, CPU seconds of
+    the runs made by algorithm)."""
     from rlns.errors import ConfigError, DataError
 
     folders = [*args.folders, *args.results]
@@ -340,14 +343,14 @@ def _tables(args: argparse.Namespace, console: Console) -> tuple[dict[str, bytes
         published_runs = data.published_runs(_competition())
     except (DataError, ConfigError) as err:
         raise LeagueInputError(str(err), status=2) from None
-    timings: dict[str, float] = {}
+    cpu_made: dict[str, float] = {}
     if args.scale is None:
         runs = inputs_and_shipped(folders)
         title = "CEC 2013 niching suite: " + (f"{', '.join(map(str, folders))} beside" if folders else "rlns's league beside")
         title += " rlns's league and the published entrants" if folders else " the published entrants"
         out = args.output or Path("results") / ("league" if folders else "tables")
     else:
-        runs, timings = _scale_runs(args, console)
+        runs, cpu_made = _scale_runs(args, console)
         title = f"CEC 2013 niching suite: rlns ({args.scale} scale) beside the published entrants"
         out = args.output or Path("results") / ("tables" if args.scale == "paper" else f"{args.scale}_tables")
     all_runs = pd.concat([df for df in (runs, published_runs) if len(df)], ignore_index=True)
@@ -363,7 +366,7 @@ def _tables(args: argparse.Namespace, console: Console) -> tuple[dict[str, bytes
              f"{describe_platforms(measured)}." if len(measured) else "", *mixes,
              f"Published with per-run counts (tested run by run against a reference): {', '.join(dict.fromkeys(published_runs['entry']))}; "
              "the 2013 and 2015 entrants and GECCO 2016-19 publish means only."]  # fmt: skip
-    return build(all_runs, cells, gecco, reference, title, [n for n in notes if n], not args.no_figure), out, timings
+    return build(all_runs, cells, gecco, reference, title, [n for n in notes if n], not args.no_figure), out, cpu_made
 
 
 def _scale_runs(args: argparse.Namespace, console: Console) -> tuple[pd.DataFrame, dict[str, float]]:
@@ -385,12 +388,12 @@ def _scale_runs(args: argparse.Namespace, console: Console) -> tuple[pd.DataFram
     except ValueError as err:
         raise LeagueInputError(str(err).splitlines()[0], status=2) from None
     hashes = {key: Cell.from_validated(v, {}).hash for key, v in cells.items()}
-    timings = {} if args.tables_only else run_league(cells, hashes, args.workers, console)
+    cpu_made = {} if args.tables_only else run_league(cells, hashes, args.workers, console)
     folder = Path("results") / experiment_name(args.scale)
     if not folder.is_dir():
         raise LeagueInputError(f"{folder}: no runs of the {args.scale} league here (run it without --tables-only)")
     runs = data.folder_runs([folder], cells=hashes)
-    return runs.assign(kind="rlns"), timings
+    return runs.assign(kind="rlns"), cpu_made
 
 
 if __name__ == "__main__":

@@ -364,6 +364,7 @@ def test_the_league_scale_writes_the_files_rlns_run_writes_in_one_pool_and_resum
         executors._close_pool()
     assert "league: 4 cells, 8 runs made, 0 reused" in first and "league: 4 cells, 0 runs made, 8 reused" in again
     assert "cde: " in first and "min CPU of its runs made" in first
+    assert "min CPU of its runs made" not in again  # nothing made: no entry's line
     _run_cells(tmp_path / "cli", "cec2013_quick", ["random_search", "cde"], [1, 6], "seeds=2", "budget.evaluations=20000")
     ours, theirs = _rows(tmp_path / "league" / "results" / "cec2013_quick"), _rows(tmp_path / "cli" / "cec2013_quick")
     assert len(ours) == 8 and ours.file.tolist() == theirs.file.tolist()  # the same cells and seeds
