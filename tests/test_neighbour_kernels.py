@@ -95,7 +95,6 @@ def test_runs_give_the_same_numbers_on_both_paths(algorithm, function, evaluatio
     assert np.array_equal(X0, X1) and np.array_equal(f0, f1) and e0 == e1
 
 
-
 @pytest.mark.parametrize("ordered", [False, True])
 @pytest.mark.parametrize("k", [1, 4, 40])
 @pytest.mark.parametrize("layout", ["distinct classes", "shuffled"])
@@ -105,7 +104,7 @@ def test_a_near_tie_at_the_kth_neighbour_is_unclear(k, layout, ordered):
     0 ... k, the ``k + 1`` nearest are the minima of distinct index classes, so the class
     bound *is* the ``(k + 1)``-th distance, and only a pool that keeps the values equal to
     the bound sees the tie. Moved to a clear gap behind the ``k``-th, the same point leaves
-    the row clear, with the tree's rows."""
+    the row clear, with the tree's rows (in its order, if ``ordered``)."""
     d, n = neighbour_kernels.NEAREST_MIN_DIM, 2 * (k + 1) + 5
     order = np.random.default_rng(k).permutation(n) if layout == "shuffled" else np.arange(n)
     Q = np.zeros((1, d))
@@ -116,4 +115,5 @@ def test_a_near_tie_at_the_kth_neighbour_is_unclear(k, layout, ordered):
         near, clear = neighbour_kernels.nearest_all_pairs(P, Q, k, ordered)
         assert clear[0] == expect_clear
         if expect_clear:
-            assert set(near[0]) == set(np.asarray(cKDTree(P).query(Q, k=k)[1]).reshape(-1))
+            tree = np.asarray(cKDTree(P).query(Q, k=k)[1]).reshape(-1)
+            assert np.array_equal(near[0], tree) if ordered else set(near[0]) == set(tree)
