@@ -63,7 +63,7 @@ def _own(group: str, name: str) -> dict:
         return {"_target_": plugins.CUSTOM_TARGET}
     node = plugins.entry_point_node(group, name)
     if node is None:
-        raise ConfigError(group, f"unknown {group} {name!r}; choices: {', '.join(selectable(group))}")
+        raise ConfigError(group, f"unknown {group} {name!r}{did_you_mean(name, selectable(group))}; choices: {', '.join(selectable(group))}")
     return node
 
 
@@ -190,7 +190,7 @@ def _composed(group: str, name: str, config_dirs: tuple) -> str:
     from hydra import compose, initialize_config_dir
 
     if name not in selectable(group):
-        raise ConfigError(group, f"unknown {group} {name!r}; choices: {', '.join(selectable(group))}")
+        raise ConfigError(group, f"unknown {group} {name!r}{did_you_mean(name, selectable(group))}; choices: {', '.join(selectable(group))}")
     if name in names(group) and not config_dirs:
         _register_entry(group, name)  # one entry of rlns's own: import its module only
     else:

@@ -49,6 +49,7 @@ local in 30/30 seeds). ``DEFAULT_ALGORITHM`` holds the two choices.
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Callable
 from typing import Any
 
@@ -56,11 +57,13 @@ import numpy as np
 from scipy.optimize import OptimizeResult
 
 from rlns.errors import ConfigError
-from rlns.find_args import algorithm_of, budget_of, plural, seed_of
+from rlns.find_args import algorithm_of, budget_of, check_keywords, plural, seed_of
 from rlns.find_polish import polish_all
 from rlns.find_probe import probe, probe_rng
+from rlns.find_replicates import AGREE, best_confirmed, reached, replicate_seed, schedule, set_confirmed, value_reached
 from rlns.find_record import DISCOVERY_SHARE, SATURATION_SHARE, SPREAD_SAMPLE, Discovery, ScaledProblem, value_spread
 from rlns.find_search import search
+from rlns.find_workers import check_workers, mapper, with_args
 from rlns.niches import seed_merge
 from rlns.objective import Objective
 from rlns.problems.function import FunctionProblem
@@ -120,6 +123,10 @@ def find_optima(
     accuracy: float = 1e-4,
     atol: float | None = None,
     population: int | None = None,
+    args: tuple = (),
+    workers: Any = 1,
+    x0: Any = None,
+    progress: bool = False,
     **algorithm_params: Any,
 ) -> OptimaResult:
     """Distinct minima of ``fun`` in the box ``bounds`` (see the module docstring).
@@ -154,10 +161,23 @@ def find_optima(
         budget // POPULATION_RULE)``: twice ``rlns-run``'s suite rule, since a larger
         population keeps more niches: six-hump camel back, CDE, 18 000 evaluations:
         all six minima in the final population in 10/10 seeds with 100, 6/10 with 45).
+    args: extra positional arguments, ``fun(x, *args)`` (a tuple, as in scipy).
+    workers: 1 (this process), an int of processes (-1: one per core) or a map-like
+        callable evaluating the points of a batch in parallel; the answer is the one
+        ``workers=1`` gives (:mod:`rlns.find_workers`).
+    x0: a start point ``(d,)`` or several ``(m, d)`` inside ``bounds``: evaluated first
+        (counted) and polished with the algorithm's answers, as MultiStart's start points.
+    progress: show a progress bar (rich) of the evaluations against ``max_evaluations``.
+
+    Any other keyword is a parameter of the algorithm; one it does not take raises a
+    ``TypeError`` naming the closest allowed keyword.
     """
-    problem = FunctionProblem(fun, bounds, vectorized=vectorized)
+    check_keywords(algorithm_params, algorithm, DEFAULT_ALGORITHM.get(keep, "hillvallea"), OWN_KEYWORDS)
+    check_workers(workers, vectorized)
+    problem = FunctionProblem(with_args(fun, args), bounds, vectorized=vectorized)
     if keep not in KEEP:
         raise ConfigError("keep", f"must be one of {', '.join(KEEP)} (got {keep!r})")
+    starts = _starts(x0, problem)
     algo = algorithm_of(algorithm, DEFAULT_ALGORITHM[keep], algorithm_params)
     accuracy = _positive(accuracy, "accuracy")
     atol = None if atol is None else _positive(atol, "atol")
@@ -166,9 +186,11 @@ def find_optima(
     budget = budget_of(max_evaluations, EVALUATIONS_PER_DIM * problem.dim)
     reserve = int(POLISH_SHARE * budget) if polish else 0
     left = budget - reserve - SPREAD_SAMPLE  # for the algorithm
-    n = max(algo.min_population(), left // POPULATION_RULE) if population is None else population
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < algo.min_population():
+    if population is not None and (isinstance(population, bool) or not isinstance(population, (int, np.integer))
+                                   or population < algo.min_population()):
         raise ConfigError("population", f"{algo.name} needs an integer >= {algo.min_population()} (got {population!r})")
+
+    n = max(algo.min_population(), left // POPULATION_RULE) if population is None else int(population)
     if left < n:
         raise ConfigError(
             "max_evaluations",
@@ -180,10 +202,48 @@ def find_optima(
         raise ConfigError("callback", f"must be callable or None (got {callback!r})")
     seed = seed_of(seed, rng)
     try:
-        return _run(problem, algo, budget, left, int(n), seed, polish, radius, callback, keep, accuracy, atol)
+        with mapper(workers) as problem.map, _progress_bar(progress, budget) as watch:
+            return _run(problem, algo, budget, left, n, seed, polish, radius, callback, keep, accuracy, atol, starts,
+                        watch)
     except ConfigError as err:
         failure = err
     raise _user_error(failure, problem)
+
+
+OWN_KEYWORDS = ["algorithm", "max_evaluations", "seed", "rng", "vectorized", "polish", "radius", "callback", "keep",
+                "accuracy", "atol", "population", "args", "workers", "x0", "progress"]
+
+
+def _starts(x0: Any, problem: FunctionProblem) -> np.ndarray:
+    """``x0`` as an ``(m, d)`` array of finite points inside the bounds (``(0, d)`` for None)."""
+    if x0 is None:
+        return np.zeros((0, problem.dim))
+    try:
+        X = np.asarray(x0, dtype=float)
+    except (TypeError, ValueError):
+        raise ConfigError("x0", f"expected a point of {problem.dim} coordinates or a list of them (got {x0!r})") from None
+    if X.ndim not in (1, 2) or X.shape[-1] != problem.dim or X.size == 0:
+        raise ConfigError("x0", f"expected shape ({problem.dim},) or (m, {problem.dim}) (got {X.shape})")
+    X = X.reshape(-1, problem.dim)
+    outside = ~np.all(np.isfinite(X) & (X >= problem.lower) & (X <= problem.upper), axis=1)
+    if outside.any():
+        i = int(np.argmax(outside))
+        raise ConfigError(f"x0[{i}]", f"must be finite and inside the bounds (got {X[i].tolist()})")
+    return X
+
+
+@contextlib.contextmanager
+def _progress_bar(show: bool, budget: int):
+    """A callable reporting the evaluations used so far to a rich progress bar (or None)."""
+    if not show:
+        yield None
+        return
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    with Progress(TextColumn("find_optima"), BarColumn(), MofNCompleteColumn(), TextColumn("evaluations"),
+                  TimeElapsedColumn(), transient=False) as bar:
+        task = bar.add_task("find_optima", total=budget)
+        yield lambda used: bar.update(task, completed=used)
 
 
 def _user_error(err: ConfigError, problem: FunctionProblem) -> Exception:
@@ -195,20 +255,27 @@ def _user_error(err: ConfigError, problem: FunctionProblem) -> Exception:
     return cause
 
 
-def _run(problem, algo, budget, left, n, seed, polish, radius, callback, keep, accuracy, atol) -> OptimaResult:
+def _run(problem, algo, budget, left, n, seed, polish, radius, callback, keep, accuracy, atol, starts,
+         watch) -> OptimaResult:
     sample_rng = np.random.default_rng(np.random.SeedSequence(seed).spawn(1)[0])
     sample = np.asarray(problem.evaluate(problem.sample_uniform(SPREAD_SAMPLE, sample_rng)), dtype=float)
     spread = value_spread(sample)
-    scaled = ScaledProblem(problem, spread)
+    scaled = ScaledProblem(problem, spread, watch)
     scaled.evaluations, scaled.finite = SPREAD_SAMPLE, int(np.isfinite(sample).sum())  # counted in nfev
+    start_f = scaled.evaluate(starts) if len(starts) else np.zeros(0)  # x0: polished with the answers
+    threshold = atol if atol is not None else accuracy * spread
+    found_tol = max(threshold, DISCOVERY_SHARE * spread) * scaled.factor  # a record or replicate holds a minimum
     discovery = Discovery(scaled, algo.solutions, left)
     stopped = []
 
     def stop(state, base: int) -> bool:
         best = int(np.argmin(state.f))
+        answer_X, answer_f = algo.solutions(state)
         info = OptimizeResult(
             x=state.X[best].copy(), fun=float(scaled.unscaled(state.f[best])), nit=base + state.iteration,
+            nfev=scaled.evaluations, max_evaluations=budget,
             population=state.X, population_fun=scaled.unscaled(state.f),
+            answer=np.asarray(answer_X, dtype=float), answer_fun=scaled.unscaled(answer_f),
         )
         try:
             asked = callback(info)
@@ -218,9 +285,25 @@ def _run(problem, algo, budget, left, n, seed, polish, radius, callback, keep, a
             stopped.append(info.nit)
         return bool(asked)
 
-    run = search(algo, scaled, population=n, seed=seed, budget=left, observe=discovery.observe, stop=stop if callback else None)
-    X, f = run.X, run.f
-    discovery.record(X, f)
+    answers, iterations, runs, run = [], 0, 0, None  # answers: each replicate's (X, f), finite, scaled
+    start = scaled.evaluations
+    budgets = schedule(left, n, keep)
+    for k, share in enumerate(budgets):
+        room = left - (scaled.evaluations - start)
+        give = room if k == len(budgets) - 1 else min(share, room)  # the last one takes what the others left
+        if give < n:
+            break
+        shifted = None if callback is None else (lambda state, base, offset=iterations: stop(state, offset + base))
+        run = search(algo, scaled, population=n, seed=replicate_seed(seed, k), budget=give,
+                     observe=discovery.observe, stop=shifted)
+        ok = np.isfinite(run.f)
+        answers.append((run.X[ok], run.f[ok]))
+        discovery.record(run.X, run.f)  # what this replicate ended with, at the evaluations used so far
+        iterations, runs = iterations + run.iterations, runs + run.runs
+        if stopped:
+            break
+    X = np.vstack([*(a[0] for a in answers), starts])
+    f = np.concatenate([*(a[1] for a in answers), start_f])
     if stopped:  # the answer so far may be empty (HillVallEA's archive): add what was seen
         extra_X, extra_f = [run.state.X], [run.state.f]
         if scaled.best_x is not None:
@@ -244,34 +327,43 @@ def _run(problem, algo, budget, left, n, seed, polish, radius, callback, keep, a
         # nothing merges: the answers and the probes' minima are only put best first
         order = np.argsort(f, kind="stable")
         X, f, converged, from_probe = X[order], f[order], converged[order], from_probe[order]
+    scaled_f = f
     f = scaled.unscaled(f)
-    threshold = atol if atol is not None else accuracy * spread
-    is_global = f <= f.min(initial=np.inf) + threshold
-    chosen = is_global if keep == "global" else (converged if polish else np.ones(len(f), dtype=bool))
-    X, f, is_global, from_probe = X[chosen], f[chosen], is_global[chosen], from_probe[chosen]
-    found_tol = max(threshold, DISCOVERY_SHARE * spread) * scaled.factor
+    within = f <= f.min(initial=np.inf) + threshold
+    chosen = within if keep == "global" else (converged if polish else np.ones(len(f), dtype=bool))
+    X, f, scaled_f, within, from_probe = X[chosen], f[chosen], scaled_f[chosen], within[chosen], from_probe[chosen]
     searched = ~from_probe  # the search's own record judges the minima it led to
-    late = not discovery.saturated(X[searched], f[searched] * scaled.factor, radius, found_tol) and searched.any()
+    late = not discovery.saturated(X[searched], scaled_f[searched], radius, found_tol) and searched.any()
     probe_found = int(from_probe.sum())
     saturated = bool(len(f)) and not late and not probe_found
+    counts = reached(X, scaled_f, answers, radius, found_tol)
+    agreeing = value_reached(float(scaled_f.min(initial=np.inf)), answers, found_tol)
+    best_ok = bool(len(f)) and best_confirmed(agreeing, len(answers))
+    confirmed = set_confirmed(counts, agreeing, len(answers))
+    is_global = within & best_ok
     measured = measured_for(algo, keep)
     nfev = scaled.evaluations
     return OptimaResult(
         x=X,
         fun=f,
         is_global=is_global,
+        confirmed=confirmed,
+        reached=counts,
+        best_reached=int(agreeing),
+        replicates=len(answers),
         saturated=saturated,
         unpolished=int(unpolished),
         probes=int(probes),
         probe_found=probe_found,
         nfev=int(nfev),
-        nit=int(run.iterations),
-        runs=int(run.runs),
+        nit=int(iterations),
+        runs=int(runs),
         nonfinite=int(nfev - scaled.finite),
-        success=bool(len(f) and saturated and not unpolished and measured),
-        message=_message(keep=keep, f=f, is_global=is_global, late=late, probe_found=probe_found, probes=probes,
+        success=bool(len(f) and confirmed and saturated and not unpolished and measured),
+        message=_message(keep=keep, f=f, is_global=within, late=late, probe_found=probe_found, probes=probes,
                          unpolished=unpolished, stopped=stopped, nfev=nfev, budget=budget, finite=scaled.finite,
-                         used=discovery.used(), unmeasured=None if measured else _label(algo)),
+                         used=discovery.used(), counts=counts, agreeing=agreeing, best_ok=best_ok, confirmed=confirmed,
+                         replicates=len(answers), unmeasured=None if measured else _label(algo)),
         threshold=float(threshold),
         population=np.asarray(run.state.X, dtype=float),
         population_fun=scaled.unscaled(run.state.f),
@@ -295,8 +387,9 @@ def _label(algo) -> str:
 
 
 def _message(*, keep, f, is_global, late, probe_found, probes, unpolished, stopped, nfev, budget, finite, used,
-             unmeasured=None) -> str:
-    """What the run did, every branch true (tests/test_find_trust.py checks each)."""
+             counts, agreeing, best_ok, confirmed, replicates, unmeasured=None) -> str:
+    """What the run did, every branch true (tests/test_find_trust.py checks each): the
+    count found, then each reason success is not claimed, then one piece of advice."""
     if finite == 0:
         text = f"no finite value found in {nfev} evaluations (all {nfev} non-finite)"
     elif len(f) == 0:
@@ -310,28 +403,36 @@ def _message(*, keep, f, is_global, late, probe_found, probes, unpolished, stopp
         else:
             found = f"{plural(len(f), 'distinct minimum', 'distinct minima')} ({int(is_global.sum())} global)"
         text = f"{found} found in {nfev} of {budget} evaluations"
+        reasons = []
+        if replicates < AGREE:
+            reasons.append(f"unconfirmed: the budget paid for {plural(replicates, 'independent search', 'independent searches')}"
+                           f" only, and a minimum is confirmed by {AGREE} that reach it")
+        elif not best_ok:
+            reasons.append(f"unconfirmed: the best value was reached by {agreeing} of the {replicates} independent "
+                           f"searches (at least {AGREE} and half of them must agree), so a lower minimum may exist")
+        elif not confirmed:
+            single = int(np.sum(counts < AGREE))
+            reasons.append(f"unconfirmed: {single} of the {plural(len(f), 'minimum', 'minima')} reported "
+                           f"{'was' if single == 1 else 'were'} reached by fewer than {AGREE} of the {replicates} "
+                           "independent searches, so more may exist")
         if late:
-            text += (
-                f"; not saturated: a minimum first appeared in the last {SATURATION_SHARE:.0%} of the search's "
-                f"{used} evaluations, so more may exist" + ("" if stopped else ": raise max_evaluations")
-            )
+            reasons.append(f"not saturated: a minimum first appeared in the last {SATURATION_SHARE:.0%} of the "
+                           f"search's {used} evaluations, so more may exist")
         if probe_found:
-            text += (
-                f"; not saturated: {plural(probe_found, 'minimum was', 'minima were')} found only by the "
-                f"{plural(probes, 'random probe')} after the search, so more may exist"
-                + ("" if stopped else ": raise max_evaluations")
-            )
+            reasons.append(f"not saturated: {plural(probe_found, 'minimum was', 'minima were')} found only by the "
+                           f"{plural(probes, 'random probe')} after the search, so more may exist")
         if unpolished:
-            text += (
-                f"; {unpolished} of the starts left unpolished (the polishing reserve ran out), so more minima may "
-                "exist: raise max_evaluations"
-            )
-        if unmeasured and not (late or probe_found or unpolished):
-            text += (
-                f"; success not claimed: the rules behind it were measured for {DEFAULT_ALGORITHM[keep]} "
+            reasons.append(f"{unpolished} of the starts left unpolished (the polishing reserve ran out), so more "
+                           "minima may exist")
+        if reasons and not stopped:
+            reasons.append(f"raise max_evaluations (to about {2 * budget})")
+        if unmeasured and not reasons:
+            reasons.append(
+                f"success not claimed: the rules behind it were measured for {DEFAULT_ALGORITHM[keep]} "
                 f"(keep={keep!r}), not for {unmeasured}, whose search can miss minima it never samples "
                 "(docs/find_optima.md, \"Other algorithms\")"
             )
+        text = "; ".join([text, *reasons])
     if stopped:
         text += f"; stopped by the callback after iteration {stopped[0]}"
     return text

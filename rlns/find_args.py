@@ -1,9 +1,10 @@
 """The arguments of :func:`rlns.find_optima` read the way a ``scipy.optimize`` user writes
 them: ``seed`` (or ``rng``) as an int, ``numpy.random.Generator`` or ``RandomState``; an
 integral float budget (``1e4``); ``algorithm`` as a name, an :class:`Algorithm` class or
-instance; scipy's own names (``maxiter``, ``popsize``, ...) refused with the rlns argument
-that plays their part. Every refusal is a :class:`~rlns.errors.ConfigError` naming the
-argument.
+instance; an unknown keyword, scipy's own names (``maxiter``, ``popsize``, ...) among
+them, refused as a ``TypeError`` (:class:`ArgumentError`) naming the closest allowed one
+or the rlns argument that plays its part. Every refusal is a
+:class:`~rlns.errors.ConfigError` naming the argument.
 """
 
 from __future__ import annotations
@@ -12,9 +13,12 @@ from typing import Any
 
 import numpy as np
 
+import dataclasses
+
 from rlns import catalogue
 from rlns.algorithms.base import Algorithm
 from rlns.errors import ConfigError
+from rlns.params import did_you_mean
 
 # scipy.optimize arguments find_optima has no use for, and the argument that does their job
 SCIPY_NAMES = {
@@ -23,9 +27,42 @@ SCIPY_NAMES = {
     "maxfev": "max_evaluations (the budget counts evaluations of fun, every point, polishing included)",
     "popsize": "population (individuals, not a multiple of the dimension)",
     "tol": "accuracy (a share of the spread of fun's values) or atol (absolute)",
-    "workers": "vectorized=True (fun(X) of all points of a generation in one call)",
-    "x0": "bounds (the algorithm samples the box)",
 }
+
+
+class ArgumentError(ConfigError, TypeError):
+    """An argument :func:`rlns.find_optima` does not take: a ``TypeError``, as Python raises
+    for any function called with an unknown keyword, and a ``ConfigError`` naming it."""
+
+
+def check_keywords(params: dict[str, Any], algorithm: Any, default: str, own: list[str]) -> None:
+    """Every keyword beyond find_optima's ``own`` ones must be a parameter of the algorithm
+    (a name of ``conf/algorithm/`` or an Algorithm subclass; an instance takes none); else
+    :class:`ArgumentError` with the closest allowed keyword."""
+    if not params:
+        return
+    allowed = _parameters(default if algorithm is None else algorithm)
+    for name in params:
+        if name in SCIPY_NAMES:
+            raise ArgumentError(name, f"not an argument of find_optima; use {SCIPY_NAMES[name]}")
+        if allowed is not None and name not in allowed:
+            label = algorithm if isinstance(algorithm, str) else getattr(algorithm, "name", default)
+            raise ArgumentError(name, f"find_optima() got an unexpected keyword argument {name!r}"
+                                      f"{did_you_mean(name, [*own, *allowed])}; its own: {', '.join(own)}; "
+                                      f"{label}'s parameters: {', '.join(allowed) or 'none'}")
+
+
+def _parameters(algorithm: Any) -> list[str] | None:
+    """The parameter names of the algorithm, or None when ``algorithm_of`` judges (an
+    unknown name, an instance, anything else)."""
+    if isinstance(algorithm, str):
+        try:
+            return [k for k in catalogue.resolve(catalogue.entry("algorithm", algorithm), "algorithm") if k != "_target_"]
+        except ConfigError:
+            return None
+    if isinstance(algorithm, type) and issubclass(algorithm, Algorithm) and dataclasses.is_dataclass(algorithm.Params):
+        return [f.name for f in dataclasses.fields(algorithm.Params)]
+    return None
 
 
 def seed_of(seed: Any, rng: Any) -> int:
@@ -61,9 +98,6 @@ def budget_of(max_evaluations: Any, default: int) -> int:
 def algorithm_of(algorithm: Any, default: str, params: dict[str, Any]) -> Algorithm:
     """The algorithm: a name of ``conf/algorithm/`` (with ``params``), an Algorithm
     subclass (built with ``params``) or an instance (used as it is: no ``params``)."""
-    for name in params:
-        if name in SCIPY_NAMES:
-            raise ConfigError(name, f"not an argument of find_optima; use {SCIPY_NAMES[name]}")
     if algorithm is None or isinstance(algorithm, str):
         return catalogue.get_algorithm(default if algorithm is None else algorithm, **params)
     if isinstance(algorithm, type) and issubclass(algorithm, Algorithm):

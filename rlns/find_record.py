@@ -59,8 +59,8 @@ class ScaledProblem(Problem):
     """``problem``'s values times ``2 ** -round(log2(spread))`` (exact); keeps the best
     point evaluated and how many finite values were seen."""
 
-    def __init__(self, problem: Problem, spread: float):
-        self.inner = problem
+    def __init__(self, problem: Problem, spread: float, watch=None):
+        self.inner, self.watch = problem, watch  # watch(evaluations): after every batch (a progress bar)
         self.name, self.dim, self.lower, self.upper = problem.name, problem.dim, problem.lower, problem.upper
         self.global_optima, self.instance = np.zeros((0, problem.dim)), problem.instance
         self.factor = math.ldexp(1.0, -round(math.log2(spread)))
@@ -69,6 +69,8 @@ class ScaledProblem(Problem):
     def evaluate(self, X: np.ndarray) -> np.ndarray:
         f = np.asarray(self.inner.evaluate(X), dtype=float) * self.factor
         self.evaluations += len(f)
+        if self.watch is not None:
+            self.watch(self.evaluations)
         ok = np.isfinite(f)
         self.finite += int(ok.sum())
         if ok.any():

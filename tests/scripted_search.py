@@ -29,5 +29,6 @@ class FixedAnswer(Algorithm):
         return State(X=X, f=task.evaluate(X))
 
     def step(self, task: Task, state: State) -> State:
-        state.f = task.evaluate(state.X)
+        # the same points again: a point the budget could not pay for (+inf) keeps its value
+        state.f = np.minimum(state.f, task.evaluate(state.X))
         return state

@@ -26,7 +26,8 @@ SMALL = {"max_evaluations": 3000, "algorithm": "cde"}
 def test_seed_takes_an_int_a_generator_or_a_random_state_and_res_seed_replays_it(make):
     a = find_optima(himmelblau, BOX, seed=make(), **SMALL)
     b = find_optima(himmelblau, BOX, seed=a.seed, **SMALL)
-    assert isinstance(a.seed, int) and a.saturated  # cde with keep="global": saturated, success not claimed
+    assert isinstance(a.seed, int) and not a.success  # cde with keep="global": success never claimed
+    assert (a.nfev, a.replicates, a.message) == (b.nfev, b.replicates, b.message)
     np.testing.assert_array_equal(a.x, b.x)
     c = find_optima(himmelblau, BOX, rng=make(), **SMALL)  # scipy >= 1.15 spelling
     np.testing.assert_array_equal(a.x, c.x)

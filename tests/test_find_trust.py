@@ -53,7 +53,7 @@ def _baseline(fun, bounds, algorithm, budget):
 
 
 def _global_set(res):
-    return np.round(res.x[res.is_global], 1)
+    return np.round(res.x, 1)  # keep="global": the points within the threshold of the best found
 
 
 @pytest.mark.parametrize(
@@ -69,13 +69,13 @@ def test_which_minima_are_global_does_not_depend_on_offset_or_scale(fun, bounds,
     budget = 8000
     base = _baseline(fun, bounds, algorithm, budget)
     moved = find_optima(lambda x: scale * fun(x) + offset, bounds, seed=1, max_evaluations=budget, algorithm=algorithm)
-    assert int(base.is_global.sum()) == known  # the baseline finds them all
+    assert len(base.x) == known  # the baseline finds them all
     reference = _global_set(base)
     got = _global_set(moved)
     assert got.shape == reference.shape
     # the same points (to 0.1), matched in any order
     assert sorted(map(tuple, got.tolist())) == sorted(map(tuple, reference.tolist()))
-    spread = moved.fun[moved.is_global].max() - moved.fun[moved.is_global].min()
+    spread = moved.fun.max() - moved.fun.min()
     assert spread <= 1e-3 * scale  # the global ones share the best value
 
 
@@ -111,14 +111,15 @@ def test_the_issue_double_wells_5d_does_not_claim_success_with_half_the_minima()
     assert len(res.x) < 32  # measured: 16 (seeds 0-2: 16, 16, 18)
     assert not res.saturated and not res.success
     assert "; not saturated: a minimum first appeared in the last 40% of the search's " in res.message
-    assert res.message.endswith("so more may exist: raise max_evaluations")
+    assert res.message.endswith("so more may exist; raise max_evaluations (to about 100000)")
 
 
 def test_an_algorithm_that_ends_early_runs_again_on_the_budget_left():
-    """-sin(5 pi x)^6 on [0, 1]: HillVallEA ends its first run after about 2 300 of
-    10 000 evaluations; the re-runs pool their answers (all five minima, saturated)."""
+    """-sin(5 pi x)^6 on [0, 1]: HillVallEA ends its first run before the first
+    replicate's budget is spent; the re-runs inside a replicate pool their answers (all
+    five minima, saturated), so more runs than replicates."""
     res = find_optima(lambda x: -np.sin(5 * np.pi * x[0]) ** 6, [(0, 1)], seed=0)
-    assert res.runs > 1 and res.nfev > 0.9 * 10_000
+    assert res.runs > res.replicates >= 2
     np.testing.assert_allclose(np.sort(res.x[:, 0]), [0.1, 0.3, 0.5, 0.7, 0.9], atol=1e-6)
     assert res.success and res.saturated
 

@@ -1,7 +1,8 @@
 """A user's own objective as a :class:`~rlns.problems.base.Problem`: ``fun`` plus box bounds.
 
 - :class:`FunctionProblem` wraps a Python callable: *scalar* (``fun(x) -> float`` for one
-  point ``x`` of shape ``(d,)``, called once per point) or *vectorised*
+  point ``x`` of shape ``(d,)``, called once per point, or through ``map(fun, points)``:
+  parallel workers, :mod:`rlns.find_workers`) or *vectorised*
   (``fun(X) -> (n,)`` for ``X`` of shape ``(n, d)``). Every value is checked: a ``fun``
   that raises, returns the wrong shape or something that is not a number stops with a
   :class:`~rlns.errors.ConfigError` naming the argument and the point. NaN and +-inf are
@@ -73,10 +74,11 @@ class FunctionProblem(Problem):
         instance: dict | None = None,
         field: str = "fun",
         bounds_field: str = "bounds",
+        map: Callable | None = None,
     ):
         if not callable(fun):
             raise ConfigError(field, f"must be callable (got {fun!r})")
-        self.fun, self.vectorized, self.field = fun, bool(vectorized), field
+        self.fun, self.vectorized, self.field, self.map = fun, bool(vectorized), field, map
         self.lower, self.upper = parse_bounds(bounds, bounds_field)
         self.dim = len(self.lower)
         self.name = name or getattr(fun, "__name__", "function")
@@ -102,14 +104,19 @@ class FunctionProblem(Problem):
             except Exception as err:
                 self._raise_at(X, err)
             return self._values(out, X)
-        f = np.empty(len(X))
-        for i, x in enumerate(X):
+        if self.map is not None:  # a batch on the workers, values in the order of the points
             try:
-                value = self.fun(x.copy())
-            except Exception as err:
-                raise ConfigError(self.field, f"raised {type(err).__name__}: {err} at x = {x.tolist()}") from err
-            f[i] = self._scalar(value, x)
-        return f
+                values = list(self.map(self.fun, [x.copy() for x in X]))
+            except Exception:
+                values = [self._one(x) for x in X]  # in this process: the error names its point
+            return np.array([self._scalar(v, x) for v, x in zip(values, X)], dtype=float)
+        return np.array([self._scalar(self._one(x), x) for x in X], dtype=float).reshape(len(X))
+
+    def _one(self, x: np.ndarray) -> Any:
+        try:
+            return self.fun(x.copy())
+        except Exception as err:
+            raise ConfigError(self.field, f"raised {type(err).__name__}: {err} at x = {x.tolist()}") from err
 
     def _raise_at(self, X: np.ndarray, err: Exception):
         """Find the row that makes a vectorised ``fun`` raise, to name it in the error."""

@@ -1,0 +1,86 @@
+"""Independent replicates of :func:`rlns.find_optima`'s search, and the agreement between
+them that *confirms* a minimum (docs/find_optima.md, "Confirmation").
+
+A search that never entered the basin of the global minimum cannot tell "nothing left"
+from "never looked" by its own record (issue 38: Rastrigin 5-D, one search of 46 268
+evaluations held the local minimum 0.995 from early on, saturated, and claimed it as
+global). Two searches that share nothing can: when the best value is reached by one of
+them only, the search is not reliable at this budget.
+
+Schedule (:func:`schedule`): the algorithm's budget is cut into ``SHARES`` (1, 1, 2, 4
+eighths): two small replicates first, each later one twice the previous, so a function
+that is easy is settled after two small searches (a quarter of the budget) and a hard
+one gets ever larger searches until the budget ends. A replicate runs the algorithm (with
+its own re-runs, :mod:`rlns.find_search`) from its own seed (:func:`replicate_seed`).
+When the budget cannot pay one population for each of the four shares, fewer replicates
+run (three: 1, 1, 2 quarters; two halves; one).
+
+Agreement (:func:`reached`): a replicate *reached* a minimum ``x`` (value ``fx``) when its
+answer holds a point within ``radius`` of ``x`` whose value is within ``tolerance`` of
+``fx`` (or better). The best value is *confirmed* when it was
+reached (anywhere, :func:`value_reached`) by at least ``AGREE`` replicates and by at
+least half of those run (:func:`best_confirmed`); the reported set is confirmed when,
+besides, every reported minimum (each point) was reached by at least ``AGREE`` of them
+(:func:`set_confirmed`): a minimum
+reached once is what a search that found it by luck looks like, and more may exist.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+SHARES = {"global": (1, 1, 2, 4), "all": (1, 1)}  # by keep=: parts of the algorithm's budget
+AGREE = 2  # replicates that must reach a minimum before it is confirmed
+
+
+def schedule(budget: int, population: int, keep: str) -> list[int]:
+    """Budgets of the replicates: the longest prefix of ``SHARES[keep]`` (at least two
+    replicates, scaled to sum to ``budget``) whose smallest share pays one ``population``;
+    else one replicate of the whole budget."""
+    shares = SHARES[keep]
+    for count in range(len(shares), 1, -1):
+        unit = budget // sum(shares[:count])
+        if unit >= population:
+            shares = shares[:count]
+            budgets = [unit * s for s in shares]
+            budgets[-1] += budget - sum(budgets)  # the remainder to the largest
+            return budgets
+    return [budget]
+
+
+def replicate_seed(seed: int, k: int) -> int:
+    """Replicate 0 is the run ``seed`` gives; replicate ``k >= 1`` draws from child
+    ``(2, k)`` of ``SeedSequence(seed)`` (children 0 and 1 are the spread sample and the
+    probes; the re-runs inside a replicate use ``SeedSequence([its seed, r])``)."""
+    if k == 0:
+        return int(seed)
+    return int(np.random.SeedSequence(seed, spawn_key=(2, k)).generate_state(1)[0])
+
+
+def reached(X: np.ndarray, f: np.ndarray, answers: list[tuple[np.ndarray, np.ndarray]], radius: float,
+            tolerance: float) -> np.ndarray:
+    """For each minimum ``X[i]`` (value ``f[i]``), how many replicates' answers hold a point
+    within ``radius`` of it with a value at most ``f[i] + tolerance``."""
+    count = np.zeros(len(f), dtype=int)
+    for P, fP in answers:
+        if len(fP) == 0:
+            continue
+        near = np.linalg.norm(P[None, :, :] - X[:, None, :], axis=2) <= radius
+        count += np.any(near & (fP[None, :] <= f[:, None] + tolerance), axis=1)
+    return count
+
+
+def value_reached(best: float, answers: list[tuple[np.ndarray, np.ndarray]], tolerance: float) -> int:
+    """How many replicates' answers hold a value at most ``best + tolerance`` (anywhere)."""
+    return sum(bool(len(fP)) and float(fP.min()) <= best + tolerance for _, fP in answers)
+
+
+def best_confirmed(value_count: int, replicates: int) -> bool:
+    """The best value is confirmed: reached by every replicate, and there are ``AGREE``."""
+    return value_count >= AGREE and value_count == replicates
+
+
+def set_confirmed(counts: np.ndarray, value_count: int, replicates: int) -> bool:
+    """The best value confirmed (``value_count`` replicates reached it) and every reported
+    minimum reached by ``AGREE`` replicates (``counts``, :func:`reached`)."""
+    return bool(len(counts)) and best_confirmed(value_count, replicates) and bool(np.all(counts >= AGREE))
