@@ -16,12 +16,14 @@ and their measurements: docs/find_optima.md):
    :func:`rlns.optimize.minimize` on the function wrapped as a problem
    (:class:`rlns.problems.function.FunctionProblem`), divided by ``spread`` rounded to a
    power of two, with ``max_evaluations`` minus the sample and the polishing reserve
-   (``POLISH_SHARE`` of it when ``polish=True``); a method that ends its own run early is
-   run again on what is left (:mod:`rlns.find_search`);
-3. takes the algorithm's answer (:meth:`~rlns.algorithms.base.Algorithm.solutions`; after
-   a callback stop also its population and the best point evaluated) and keeps one
-   representative per niche: the best-first seed merge of the CEC 2013 procedure
-   (:func:`rlns.niches.seed_merge`) with ``radius``;
+   (``POLISH_SHARE`` of it when ``polish=True``), as independent *replicates* of 1, 1, 2
+   and 4 eighths of that budget, each from its own seed (:mod:`rlns.find_replicates`); a
+   method that ends its own run early is run again on what is left of its replicate
+   (:mod:`rlns.find_search`);
+3. pools the replicates' answers (:meth:`~rlns.algorithms.base.Algorithm.solutions`;
+   after a callback stop also the population and the best point evaluated) with the
+   ``x0`` points and keeps one representative per niche: the best-first seed merge of the
+   CEC 2013 procedure (:func:`rlns.niches.seed_merge`) with ``radius``;
 4. ``polish=True``: refines each representative, best first, with L-BFGS-B inside the
    bounds on central-difference gradients (:mod:`rlns.find_polish`) while the reserve
    lasts; then merges again with ``radius``; then descends from up to ``PROBES`` (8)
@@ -29,12 +31,16 @@ and their measurements: docs/find_optima.md):
    probe reached is reported, and the run is not saturated;
 5. reports the optima: ``keep="global"`` (default) those within ``accuracy * spread`` (or
    ``atol``) of the best value found; ``keep="all"`` every distinct local minimum found
-   (with ``polish=True``, only those L-BFGS-B converged on). ``is_global`` marks which are
-   which; ``saturated`` says whether minima were still appearing late in the search
-   (:class:`rlns.find_record.Discovery`), ``unpolished`` how many starts the polishing
-   reserve could not pay for; ``success`` needs saturation, no start left unpolished, and
-   the algorithm these rules were measured with for ``keep`` (``DEFAULT_ALGORITHM``:
-   another one reports ``saturated`` but never ``success``, :func:`measured_for`).
+   (with ``polish=True``, only those L-BFGS-B converged on). ``reached`` says how many
+   replicates reached each one, ``best_reached`` how many reached the best value;
+   ``confirmed``: every replicate reached the best value and every reported minimum.
+   ``is_global`` marks the minima within the threshold of a *confirmed* best value (none
+   when it is not); ``saturated`` says whether minima were still appearing late in the
+   search (:class:`rlns.find_record.Discovery`), ``unpolished`` how many starts the
+   polishing reserve could not pay for; ``success`` needs confirmation, saturation, no
+   start left unpolished, and the algorithm these rules were measured with for ``keep``
+   (``DEFAULT_ALGORITHM``: another one reports ``confirmed`` and ``saturated`` but never
+   ``success``, :func:`measured_for`).
 
 Default algorithm (``algorithm=None``): ``hillvallea`` for ``keep="global"`` (CEC 2013
 league, results/tables/cec2013.md: mean peak ratio 0.884 over 50 seeds), kept although
@@ -70,7 +76,7 @@ from rlns.problems.function import FunctionProblem
 
 DEFAULT_ALGORITHM = {"global": "hillvallea", "all": "cde"}  # by keep=
 POLISH_SHARE = 0.1  # of max_evaluations reserved for polishing when polish=True
-EVALUATIONS_PER_DIM = 10_000  # default max_evaluations = this x dimension
+EVALUATIONS_PER_DIM = 20_000  # default max_evaluations = this x dimension (docs/find_optima.md, "Confirmation")
 RADIUS_SHARE = 0.01  # default radius = this x the box diagonal
 KEEP = ("global", "all")
 POPULATION_RULE = 200  # default population = algorithm budget // this (at least its minimum)
@@ -80,23 +86,27 @@ class OptimaResult(OptimizeResult):
     """The distinct optima found, best first, with scipy-style attribute access.
 
     ``x`` (k, d) and ``fun`` (k,): the optima; ``is_global`` (k,): within the global
-    threshold of the best; ``saturated``: no reported minimum appeared in the last
+    threshold of the best value, when that value is confirmed (else all False);
+    ``confirmed``: every one of the ``replicates`` independent searches reached the best
+    value (``best_reached`` of them did) and every reported minimum (``reached`` (k,):
+    how many replicates reached each, as MultiStart's counts of the starts that ended in
+    a minimum); ``saturated``: no reported minimum appeared in the last
     ``SATURATION_SHARE`` of the algorithm's evaluations and none was reached only by the
     probes (else more may exist: raise ``max_evaluations``); ``unpolished``: starts the
     polishing reserve could not pay for (kept unconfirmed; more minima may exist);
     ``probes``: descents from uniform points run after polishing, ``probe_found``: reported
     minima only they reached (then not saturated); ``nfev`` evaluations used (spread
-    sample, algorithm, polishing and probes), ``nit`` iterations of the algorithm (over its
-    ``runs``), ``nonfinite`` evaluations that gave NaN or inf (counted as +inf);
-    ``success`` (minima reported, saturated, no start unpolished, and the algorithm the one
-    these rules were measured with for ``keep``: ``DEFAULT_ALGORITHM``) and
-    ``message``; ``threshold``: global means ``fun <= fun[0] + threshold``; ``population``
-    (n, d) and ``population_fun`` (n,): the algorithm's final population; ``radius``,
-    ``algorithm`` and ``seed`` as used.
+    sample, ``x0``, algorithm, polishing and probes), ``nit`` iterations of the algorithm
+    (over its ``runs`` in every replicate), ``nonfinite`` evaluations that gave NaN or inf
+    (counted as +inf); ``success`` (minima reported, confirmed, saturated, no start
+    unpolished, and the algorithm the one these rules were measured with for ``keep``:
+    ``DEFAULT_ALGORITHM``) and ``message``; ``threshold``: global means ``fun <= fun[0] +
+    threshold``; ``population`` (n, d) and ``population_fun`` (n,): the last replicate's
+    final population; ``radius``, ``algorithm`` and ``seed`` as used.
     """
 
-    _order_keys = ["message", "success", "saturated", "unpolished", "probe_found", "x", "fun", "is_global", "nfev", "nit",
-                   "nonfinite"]
+    _order_keys = ["message", "success", "confirmed", "saturated", "unpolished", "probe_found", "x", "fun", "is_global",
+                   "reached", "best_reached", "replicates", "nfev", "nit", "nonfinite"]
 
     def __repr__(self) -> str:
         shown = OptimizeResult({k: v for k, v in self.items() if k != "population_fun"})
@@ -146,9 +156,12 @@ def find_optima(
         ``RandomState`` (one int is drawn from it); None: fresh entropy. The int used is
         ``res.seed``.
     polish: refine each optimum with L-BFGS-B (``POLISH_SHARE`` of the budget reserved).
-    radius: two optima closer than this are one (default ``RADIUS_SHARE`` x box diagonal).
+    radius: two optima closer than this are one, and a replicate reached a minimum when it
+        holds a point this close to it (default ``RADIUS_SHARE`` x box diagonal).
     callback: ``callback(intermediate)`` after every iteration of the algorithm, with
-        ``x``/``fun`` (best so far), ``nit``, ``population``; returning True or raising
+        ``x``/``fun`` (best of the population), ``nit`` (over the replicates), ``nfev`` and
+        ``max_evaluations`` (budget progress), ``population``/``population_fun`` and
+        ``answer``/``answer_fun`` (the replicate's best points so far); returning True or raising
         ``StopIteration`` stops the algorithm: its answer, else its population and the
         best point evaluated, is then polished with the budget left.
     keep: ``"global"`` (optima within the threshold of the best) or ``"all"`` (every
@@ -409,12 +422,12 @@ def _message(*, keep, f, is_global, late, probe_found, probes, unpolished, stopp
                            f" only, and a minimum is confirmed by {AGREE} that reach it")
         elif not best_ok:
             reasons.append(f"unconfirmed: the best value was reached by {agreeing} of the {replicates} independent "
-                           f"searches (at least {AGREE} and half of them must agree), so a lower minimum may exist")
+                           "searches (all must reach it), so a lower minimum may exist")
         elif not confirmed:
-            single = int(np.sum(counts < AGREE))
-            reasons.append(f"unconfirmed: {single} of the {plural(len(f), 'minimum', 'minima')} reported "
-                           f"{'was' if single == 1 else 'were'} reached by fewer than {AGREE} of the {replicates} "
-                           "independent searches, so more may exist")
+            missed = int(np.sum(counts < replicates))
+            reasons.append(f"unconfirmed: {missed} of the {plural(len(f), 'minimum', 'minima')} reported "
+                           f"{'was' if missed == 1 else 'were'} missed by some of the {replicates} independent "
+                           "searches, so more may exist")
         if late:
             reasons.append(f"not saturated: a minimum first appeared in the last {SATURATION_SHARE:.0%} of the "
                            f"search's {used} evaluations, so more may exist")

@@ -8,21 +8,25 @@ global). Two searches that share nothing can: when the best value is reached by 
 them only, the search is not reliable at this budget.
 
 Schedule (:func:`schedule`): the algorithm's budget is cut into ``SHARES`` (1, 1, 2, 4
-eighths): two small replicates first, each later one twice the previous, so a function
-that is easy is settled after two small searches (a quarter of the budget) and a hard
-one gets ever larger searches until the budget ends. A replicate runs the algorithm (with
-its own re-runs, :mod:`rlns.find_search`) from its own seed (:func:`replicate_seed`).
-When the budget cannot pay one population for each of the four shares, fewer replicates
-run (three: 1, 1, 2 quarters; two halves; one).
+eighths): two small replicates, then each one twice the previous, so that a minimum
+only a large search finds shows up as a disagreement, and the largest search gives a
+narrow basin its best chance. Every replicate runs: stopping once the first two or three
+agreed let the narrow + wide basins claim success with 3 of 4 minima in 8 (4) of 10
+seeds. A replicate runs the algorithm (with its own re-runs, :mod:`rlns.find_search`)
+from its own seed (:func:`replicate_seed`). When the budget cannot pay one population
+for each of the four shares, fewer replicates run (three: 1, 1, 2 quarters; two
+halves; one, which confirms nothing).
 
 Agreement (:func:`reached`): a replicate *reached* a minimum ``x`` (value ``fx``) when its
 answer holds a point within ``radius`` of ``x`` whose value is within ``tolerance`` of
-``fx`` (or better). The best value is *confirmed* when it was
-reached (anywhere, :func:`value_reached`) by at least ``AGREE`` replicates and by at
-least half of those run (:func:`best_confirmed`); the reported set is confirmed when,
-besides, every reported minimum (each point) was reached by at least ``AGREE`` of them
-(:func:`set_confirmed`): a minimum
-reached once is what a search that found it by luck looks like, and more may exist.
+``fx`` (or better). The best value is *confirmed* when every replicate reached it
+(anywhere, :func:`value_reached`) and there are at least ``AGREE`` replicates
+(:func:`best_confirmed`); the reported set is confirmed when, besides, every replicate
+reached every reported minimum (:func:`set_confirmed`). Unanimity, because a majority
+was measured not to be enough: with "at least half of the replicates" Schwefel 5-D
+claimed a local minimum in 3 of 10 seeds, Michalewicz 5-D in 1; with "every minimum
+reached by two" a narrow basin (0.03 wide, 2.5e-4 of the box) that all four replicates
+missed was not noticed (docs/find_optima.md, "Confirmation").
 """
 
 from __future__ import annotations
@@ -30,7 +34,7 @@ from __future__ import annotations
 import numpy as np
 
 SHARES = {"global": (1, 1, 2, 4), "all": (1, 1)}  # by keep=: parts of the algorithm's budget
-AGREE = 2  # replicates that must reach a minimum before it is confirmed
+AGREE = 2  # replicates at least, all of which must reach a minimum before it is confirmed
 
 
 def schedule(budget: int, population: int, keep: str) -> list[int]:
@@ -82,5 +86,5 @@ def best_confirmed(value_count: int, replicates: int) -> bool:
 
 def set_confirmed(counts: np.ndarray, value_count: int, replicates: int) -> bool:
     """The best value confirmed (``value_count`` replicates reached it) and every reported
-    minimum reached by ``AGREE`` replicates (``counts``, :func:`reached`)."""
-    return bool(len(counts)) and best_confirmed(value_count, replicates) and bool(np.all(counts >= AGREE))
+    minimum reached by every replicate (``counts``, :func:`reached`)."""
+    return bool(len(counts)) and best_confirmed(value_count, replicates) and bool(np.all(counts == replicates))

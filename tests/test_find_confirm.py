@@ -10,7 +10,7 @@ import pytest
 
 from rlns import find_optima
 from rlns.find_replicates import (
-    AGREE, SETTLE_AFTER, SHARES, best_confirmed, reached, replicate_seed, schedule, set_confirmed, value_reached,
+    AGREE, SHARES, best_confirmed, reached, replicate_seed, schedule, set_confirmed, value_reached,
 )
 from scripted_search import FixedAnswer
 
@@ -41,17 +41,18 @@ def test_the_best_value_counts_replicates_that_reach_it_anywhere():
 
 @pytest.mark.parametrize("count, replicates, confirmed", [
     (2, 2, True), (1, 2, False), (1, 1, False),  # AGREE = 2: one search alone confirms nothing
-    (2, 4, True), (2, 5, False), (3, 5, True), (3, 6, True), (2, 3, True),  # and at least half of them
+    (4, 4, True), (3, 4, False), (2, 4, False), (3, 3, True), (2, 3, False),  # every replicate must reach it
 ])
-def test_the_best_value_is_confirmed_by_two_replicates_and_half_of_those_run(count, replicates, confirmed):
+def test_the_best_value_is_confirmed_when_every_replicate_reached_it_and_there_are_two(count, replicates, confirmed):
     assert AGREE == 2
     assert best_confirmed(count, replicates) is confirmed
 
 
-def test_the_set_is_confirmed_only_when_every_minimum_was_reached_twice():
-    assert set_confirmed(np.array([2, 2, 3]), 2, 3)
-    assert not set_confirmed(np.array([2, 1, 3]), 2, 3)  # one minimum reached once: more may exist
+def test_the_set_is_confirmed_only_when_every_replicate_reached_every_minimum():
+    assert set_confirmed(np.array([3, 3, 3]), 3, 3)
+    assert not set_confirmed(np.array([3, 2, 3]), 3, 3)  # one replicate missed a minimum: more may exist
     assert not set_confirmed(np.array([2, 2]), 1, 2)  # the best value reached once
+    assert not set_confirmed(np.array([1]), 1, 1)  # one replicate confirms nothing
     assert not set_confirmed(np.array([], dtype=int), 2, 2)  # nothing reported
 
 
@@ -101,16 +102,24 @@ BOX = [(-5, 5)] * 2
 WIDE_TWO = [[-3.0, -3.0], [3.0, 3.0]]
 
 
-def run(answers, **kwargs):
+def zero_bowls(centres):
+    """Bowls like those of :func:`bowls` at ``centres`` only, all of value 0."""
+    return lambda X: np.min(np.sum((X[:, None, :] - np.array(centres)[None]) ** 2, axis=2) / 0.25, axis=1)
+
+
+two_bowls, three_bowls = zero_bowls(WIDE_TWO), zero_bowls(WIDE_TWO + [[-3.0, 3.0]])
+
+
+def run(answers, fun=bowls, **kwargs):
     algo = PerRun()
     algo.ANSWERS = answers
-    return find_optima(bowls, BOX, vectorized=True, seed=1, algorithm=algo, **kwargs)
+    return find_optima(fun, BOX, vectorized=True, seed=1, algorithm=algo, **kwargs)
 
 
 def test_replicates_that_agree_confirm_the_set():
-    res = run([WIDE_TWO] * 4)
+    res = run([WIDE_TWO] * 4, fun=two_bowls)
     assert res.confirmed and res.is_global.all() and res.reached.tolist() == [res.replicates] * 2
-    assert res.replicates == SETTLE_AFTER  # agreeing and saturated: no further replicate ran
+    assert res.replicates == len(SHARES["global"]) and res.best_reached == res.replicates
 
 
 def test_a_best_value_only_one_replicate_reached_is_unconfirmed_and_nothing_is_marked_global():
@@ -118,14 +127,14 @@ def test_a_best_value_only_one_replicate_reached_is_unconfirmed_and_nothing_is_m
     res = run([WIDE_TWO, WIDE_TWO, [[3.0, -3.0]], WIDE_TWO], max_evaluations=20_000)
     assert res.fun[0] == pytest.approx(-1.0) and not res.confirmed and not res.is_global.any()
     assert res.reached[0] == 1 and res.best_reached == 1
-    assert "unconfirmed: the best value was reached by 1 of the 4 independent searches" in res.message
+    assert "unconfirmed: the best value was reached by 1 of the 4 independent searches (all must reach it)" in res.message
 
 
 def test_a_minimum_only_one_replicate_reached_leaves_the_set_unconfirmed():
-    res = run([WIDE_TWO, WIDE_TWO, [[-3.0, 3.0]] + WIDE_TWO, WIDE_TWO], max_evaluations=20_000)
+    res = run([WIDE_TWO, WIDE_TWO, [[-3.0, 3.0]] + WIDE_TWO, WIDE_TWO], fun=three_bowls, max_evaluations=20_000)
     assert len(res.x) == 3 and res.is_global.all()  # the best value (0) is confirmed
     assert not res.confirmed and sorted(res.reached.tolist()) == [1, 4, 4]
-    assert "unconfirmed: 1 of the 3 minima reported was reached by fewer than 2 of the 4 independent searches" in res.message
+    assert "unconfirmed: 1 of the 3 minima reported was missed by some of the 4 independent searches" in res.message
 
 
 def test_success_needs_confirmation_with_the_default_algorithm():

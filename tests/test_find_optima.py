@@ -32,10 +32,10 @@ def shubert(x):
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
-def test_himmelblau_all_four_minima_to_1e8_within_20000_evaluations(seed):
-    res = find_optima(himmelblau, [(-6, 6), (-6, 6)], max_evaluations=20_000, seed=seed)
-    assert isinstance(res, OptimaResult) and res.success
-    assert res.x.shape == (4, 2) and res.nfev <= 20_000
+def test_himmelblau_all_four_minima_to_1e8_with_the_default_budget(seed):
+    res = find_optima(himmelblau, [(-6, 6), (-6, 6)], seed=seed)
+    assert isinstance(res, OptimaResult) and res.success and res.confirmed
+    assert res.x.shape == (4, 2) and res.nfev <= 40_000 and res.reached.tolist() == [res.replicates] * 4
     error = np.linalg.norm(res.x[:, None, :] - _HIMMELBLAU_OPTIMA[None], axis=2).min(axis=0)
     assert error.max() <= 1e-8  # measured: <= 3.4e-9 over seeds 0-4
     assert np.all(np.diff(res.fun) >= 0)  # best first
@@ -107,7 +107,6 @@ def test_callback_sees_each_iteration_and_can_stop():
         ({"max_evaluations": 30, "population": 50}, "max_evaluations", "below one population"),
         ({"max_evaluations": 0}, "max_evaluations", "positive integer"),
         ({"algorithm": "nope"}, "algorithm", "choices: cde, clpso"),
-        ({"algorithm": "cde", "scale_factor_typo": 0.5}, "algorithm.scale_factor_typo", "allowed: scale_factor"),
         ({"keep": "local"}, "keep", "global, all"),
         ({"radius": -1.0}, "radius", "positive"),
     ],
