@@ -76,7 +76,9 @@ from rlns.problems.function import FunctionProblem
 
 DEFAULT_ALGORITHM = {"global": "hillvallea", "all": "cde"}  # by keep=
 POLISH_SHARE = 0.1  # of max_evaluations reserved for polishing when polish=True
-EVALUATIONS_PER_DIM = 20_000  # default max_evaluations = this x dimension (docs/find_optima.md, "Confirmation")
+SEARCH_EVALUATIONS_PER_DIM = 10_000  # one search's default (rlns-run problem=function runs one: rlns.config)
+EVALUATIONS_PER_DIM = 2 * SEARCH_EVALUATIONS_PER_DIM  # default max_evaluations = this x dimension: the replicates
+# need twice one search's budget to confirm (docs/find_optima.md, "Confirmation")
 RADIUS_SHARE = 0.01  # default radius = this x the box diagonal
 KEEP = ("global", "all")
 POPULATION_RULE = 200  # default population = algorithm budget // this (at least its minimum)

@@ -167,8 +167,8 @@ def test_help_is_made_once_then_read_from_the_cache_without_numpy(tmp_path):
     assert len(list((tmp_path / "rlns").glob("run-help-*.txt"))) == 1
 
 
-def test_a_user_function_gets_find_optimas_budget_unless_a_budget_is_given(tmp_path):
-    from rlns.find import EVALUATIONS_PER_DIM, POPULATION_RULE
+def test_a_user_function_gets_one_find_optima_searchs_budget_unless_a_budget_is_given(tmp_path):
+    from rlns.find import POPULATION_RULE, SEARCH_EVALUATIONS_PER_DIM
     from rlns.run_cli import user_function_budget
 
     target = tmp_path / "himmelblau.py"
@@ -177,7 +177,7 @@ def test_a_user_function_gets_find_optimas_budget_unless_a_budget_is_given(tmp_p
     assert user_function_budget(args + ["budget.iterations=7"]) == args + ["budget.iterations=7"]
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
         v = validate(compose("config", overrides=prepare(user_function_budget(args), catalogue.CONF_DIR, override_keys())))
-    assert v.budget.evaluations == EVALUATIONS_PER_DIM * 2 == 20_000
+    assert v.budget.evaluations == SEARCH_EVALUATIONS_PER_DIM * 2 == 20_000
     assert v.budget.population == 20_000 // POPULATION_RULE and v.budget.iterations is None
     from rlns.help import make_run_help
 

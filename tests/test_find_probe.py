@@ -84,8 +84,8 @@ def test_a_minimum_only_the_probes_found_is_reported_and_the_run_claims_no_succe
     assert not res.saturated and not res.success
     assert "; not saturated: 1 minimum was found only by the 8 random probes after the search" in res.message
     assert "first appeared in the last" not in res.message  # the search's own record saw nothing late
-    assert res.message.endswith("so more may exist; raise max_evaluations (to about 40000)")
-    assert res.nfev <= 20_000
+    assert res.message.endswith("so more may exist; raise max_evaluations (to about 80000)")
+    assert res.nfev <= 40_000
 
 
 def test_a_run_the_probes_confirm_still_reports_success():

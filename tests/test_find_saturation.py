@@ -105,4 +105,4 @@ def test_a_run_with_starts_left_unpolished_does_not_report_success(seed):
     res = find_optima(_rastrigin, [(-5.12, 5.12)] * 2, vectorized=True, keep="all", seed=seed)
     assert res.unpolished > 0 and not res.success
     assert f"; {res.unpolished} of the starts left unpolished (the polishing reserve ran out)" in res.message
-    assert res.message.endswith("so more minima may exist; raise max_evaluations (to about 40000)")
+    assert res.message.endswith("so more minima may exist; raise max_evaluations (to about 80000)")

@@ -106,12 +106,12 @@ def test_message_when_finite_values_were_found_but_no_minimum_confirmed():
 
 
 def test_the_issue_double_wells_5d_does_not_claim_success_with_half_the_minima():
-    """32 global minima at +-1; the default budget finds 16-18 (issue 21: success=True)."""
+    """32 global minima at +-1; the default budget finds about 25 of them (issue 21: success=True)."""
     res = find_optima(lambda x: sum((xi**2 - 1) ** 2 for xi in x), [(-2, 2)] * 5, seed=0)
-    assert len(res.x) < 32  # measured: 16 (seeds 0-2: 16, 16, 18)
+    assert len(res.x) < 32  # measured: 25 at seed 0 (16-18 at the former 10 000 x d)
     assert not res.saturated and not res.success
     assert "; not saturated: a minimum first appeared in the last 40% of the search's " in res.message
-    assert res.message.endswith("so more may exist; raise max_evaluations (to about 100000)")
+    assert res.message.endswith("so more may exist; raise max_evaluations (to about 200000)")
 
 
 def test_an_algorithm_that_ends_early_runs_again_on_the_budget_left():

@@ -9,7 +9,7 @@ import re
 from pathlib import Path
 
 README = Path(__file__).resolve().parents[1] / "README.md"
-FIELDS = ("message", "success", "saturated", "unpolished", "probe_found", "nfev", "nit", "probes", "runs", "algorithm")
+FIELDS = ("message", "success", "confirmed", "saturated", "unpolished", "probe_found", "nfev", "nit", "probes", "runs", "algorithm", "reached", "best_reached", "replicates")
 
 
 def _blocks(text: str, kind: str) -> list[str]:
