@@ -37,7 +37,8 @@ def search(algo, problem, *, population: int, seed: int, budget: int, observe, s
     X, f = np.empty((0, problem.dim)), np.empty(0)
     iterations, runs = 0, 0
     while True:
-        left = budget - (problem.evaluations - start)
+        before = problem.evaluations
+        left = budget - (before - start)
         run_seed = seed if runs == 0 else int(np.random.SeedSequence([seed, runs]).generate_state(1)[0])
         asked = []
 
@@ -51,6 +52,7 @@ def search(algo, problem, *, population: int, seed: int, budget: int, observe, s
         iterations, runs = iterations + run.iterations, runs + 1
         left = budget - (problem.evaluations - start)
         ended_early = algo.finished(run.state)
-        if any(asked) or not ended_early or left < max(population, RERUN_SHARE * budget):
+        idle = problem.evaluations == before  # a run that evaluated nothing would be run again for ever
+        if any(asked) or not ended_early or idle or left < max(population, RERUN_SHARE * budget):
             return Search(X, f, run.state, iterations, runs)
 

@@ -12,6 +12,7 @@ from rlns import find_optima
 from rlns.find_replicates import (
     AGREE, SHARES, best_confirmed, reached, replicate_seed, schedule, set_confirmed, value_reached,
 )
+from rlns.algorithms.base import State
 from scripted_search import FixedAnswer
 
 R, TOL = 0.1, 0.01  # radius and value tolerance of the unit tests
@@ -37,6 +38,7 @@ def test_a_replicate_reaches_a_minimum_with_a_point_near_it_and_no_worse_than_it
 def test_the_best_value_counts_replicates_that_reach_it_anywhere():
     answers = [answer((0, 0, 0.0)), answer((5, 5, 0.005)), answer((9, 9, 0.02)), answer()]
     assert value_reached(0.0, answers, TOL) == 2  # the third is worse than 0 + TOL; the empty one reaches nothing
+    assert value_reached(0.0, [answer((1, 1, TOL))], TOL) == 1  # at the tolerance: reached (<=)
 
 
 @pytest.mark.parametrize("count, replicates, confirmed", [
@@ -146,3 +148,24 @@ def test_success_needs_confirmation_with_the_default_algorithm():
         assert not res.success or (res.fun[0] < 1e-6 and np.allclose(res.x[0], 0, atol=1e-4))
         assert res.success or "unconfirmed" in res.message or "not saturated" in res.message
         assert res.is_global.any() == best_confirmed(res.best_reached, res.replicates)
+
+
+class Idle(FixedAnswer):
+    """Ends its run at once without evaluating anything (HillVallEA when what is left
+    cannot pay its first sample: Vincent 2-D, seed 0, 2 000 evaluations)."""
+
+    name = "idle"
+    POINTS = np.array([[-3.0, -3.0]])
+
+    def init(self, task):
+        X = np.repeat(self.POINTS, task.population, axis=0)
+        return State(X=X, f=np.full(len(X), np.inf))
+
+    def finished(self, state) -> bool:
+        return True
+
+
+def test_a_search_that_evaluates_nothing_is_not_run_again_for_ever():
+    res = find_optima(bowls, BOX, vectorized=True, seed=0, algorithm=Idle(), max_evaluations=4000)
+    assert res.runs == res.replicates == len(SHARES["global"])  # one run each, then on
+    assert not res.success
