@@ -62,7 +62,8 @@ def test_the_schedule_is_two_small_replicates_then_doubling_and_shrinks_for_a_sm
     assert SHARES == {"global": (1, 1, 2, 4), "all": (1, 1)}
     assert schedule(8000, 100, "global") == [1000, 1000, 2000, 4000]
     assert schedule(8003, 100, "global") == [1000, 1000, 2000, 4003]  # the remainder to the largest
-    assert schedule(8000, 1001, "global") == [2000, 2000, 4000]  # 1 000 pays no population of 1 001
+    assert schedule(8000, 1000, "global") == [1000, 1000, 2000, 4000]  # 1 000 pays a population of 1 000
+    assert schedule(8000, 1001, "global") == [2000, 2000, 4000]  # but none of 1 001
     assert schedule(8000, 2001, "global") == [4000, 4000]
     assert schedule(8000, 4001, "global") == [8000]  # one replicate: nothing can be confirmed
     assert schedule(8000, 100, "all") == [4000, 4000]
