@@ -1,21 +1,22 @@
 """rlns: multimodal (niching) optimisation around the RLNS operator of Hong, Shen and Pan.
 
 ``rlns.find_optima(fun, bounds)`` finds every distinct minimum of your own function
-(:mod:`rlns.find`); ``rlns-run`` runs experiments; ``rlns.load_results`` reads them (README).
+(:mod:`rlns.find`); ``rlns.solve_ik(robot, T)`` every inverse kinematics solution of an arm
+(:mod:`rlns.ik`); ``rlns-run`` runs experiments; ``rlns.load_results`` reads them (README).
 """
 
 from __future__ import annotations
 
 __version__ = "0.1.0"
-_LAZY = ("find_optima", "OptimaResult")
+_LAZY = {"find_optima": "rlns.find", "OptimaResult": "rlns.find", "solve_ik": "rlns.ik", "IKResult": "rlns.ik"}
 
 
 def __getattr__(name: str):
     # lazy: ``import rlns`` stays light (no numpy/scipy) for the command-line tools
     if name in _LAZY:
-        from rlns import find
+        import importlib
 
-        return getattr(find, name)
+        return getattr(importlib.import_module(_LAZY[name]), name)
     raise AttributeError(f"module 'rlns' has no attribute {name!r}")
 
 
