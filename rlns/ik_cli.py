@@ -1,12 +1,16 @@
-"""``rlns-ik``: every distinct inverse kinematics solution of one pose, in a rich table.
+"""``rlns-ik``: every distinct inverse kinematics solution of a pose, in a rich table.
 
     rlns-ik robot=ur5 pose="[x,y,z,roll,pitch,yaw]"     (or a 4x4 as nested lists)
+    rlns-ik robot=panda --fixed panda_joint7=0.3 --poses poses.csv --output json
 
-Hydra-style ``key=value`` overrides of ``conf/ik.yaml`` (composed with Hydra's compose
-API, so the problem and algorithm groups are the runner's). The chosen algorithm runs
-once, then its final population is counted and refined (rlns.problems.ik.solutions).
-Exit status: 0 solutions printed; 1 unreachable pose (beyond the arm's reach, or no
-solution found); 2 bad input (malformed pose, unknown key...), the message naming the field.
+By default :func:`rlns.solve_ik` answers (:mod:`rlns.ik_cli_solve`: keys, ``--poses``,
+``--fixed``). With ``algorithm=<name>`` (or ``population``, ``iterations``, any
+``algorithm.*`` / ``problem.*`` key) the paper's route runs instead: Hydra-style overrides
+of ``conf/ik.yaml`` (composed with Hydra's compose API, so the problem and algorithm groups
+are the runner's), the algorithm once, then its final population counted and refined
+(rlns.problems.ik.solutions). Exit status: 0 solutions printed; 1 unreachable pose
+(beyond the arm's reach, or no solution found); 2 bad input (malformed pose, unknown
+key...), the message naming the field.
 """
 
 from __future__ import annotations
@@ -136,10 +140,26 @@ def _fail(console: Console, output: str, status: int, markup: str, text: str) ->
     return status
 
 
-def run(overrides: list[str], console: Console, output: str = "table") -> int:
-    """Compose, run, print; ``output`` json or csv prints the solutions to stdout alone
-    (the messages then go to ``console``, stderr; with json an error is also a JSON object
-    on stdout)."""
+def paper_route(overrides: list[str]) -> bool:
+    """Whether the arguments ask for one of the paper's algorithms (the Hydra route)."""
+    keys = [item.partition("=")[0].lstrip("+~") for item in overrides]
+    return any(
+        k in ("algorithm", "population", "iterations") or k.startswith(("algorithm.", "algorithm/", "problem/"))
+        or (k.startswith("problem.") and not k.startswith("problem.robot."))
+        for k in keys
+    )
+
+
+def run(overrides: list[str], console: Console, output: str = "table", poses: str | None = None,
+        fixed: list[str] | None = None) -> int:
+    """Solve (:func:`run_solve_ik`) or, for the paper's algorithms, compose, run, print;
+    ``output`` json or csv prints the solutions to stdout alone (the messages then go to
+    ``console``, stderr; with json an error is also a JSON object on stdout)."""
+    if not paper_route(overrides):
+        return run_solve_ik(overrides, console, output, poses, fixed)
+    if poses is not None or fixed:
+        return _fail(console, output, EXIT_BAD_INPUT, "[bold red]error:[/bold red] --poses and --fixed go with solve_ik "
+                     "(without algorithm=...)", "--poses and --fixed go with solve_ik (without algorithm=...)")
     from rlns.catalogue import build
     from rlns.errors import ConfigError
     from rlns.optimize import minimize
@@ -192,6 +212,47 @@ def run(overrides: list[str], console: Console, output: str = "table") -> int:
     return 0
 
 
+def run_solve_ik(overrides: list[str], console: Console, output: str, poses: str | None, fixed: list[str] | None) -> int:
+    """The default route: :func:`rlns.solve_ik` on the pose(s), printed."""
+    from rlns.errors import ConfigError
+    from rlns.ik_cli_solve import csv_text, json_text, solve
+
+    try:
+        robot, targets, results, seconds = solve(overrides, poses, fixed)
+    except ConfigError as err:
+        return _fail(console, output, EXIT_BAD_INPUT, f"[bold red]error:[/bold red] {escape(str(err))}", str(err))
+    unreachable = sum(r.status == "unreachable" for r in results)
+    if output == "json":
+        print(json_text(robot, targets, results, seconds))
+    elif output == "csv":
+        print(csv_text(results), end="")
+    else:
+        _print_solved(console, robot, targets, results, seconds)
+    if unreachable and output != "table":
+        console.print(f"[bold red]{unreachable} of {len(results)} poses unreachable[/bold red]")
+    return EXIT_UNREACHABLE if unreachable else 0
+
+
+def _print_solved(console: Console, robot, targets, results, seconds: float) -> None:
+    console.print(f"robot [bold]{robot.name}[/bold] ({robot.dof} joints), end frame {robot.spec['end_frame']}; "
+                  f"solve_ik: {len(results)} pose(s) in {1e3 * seconds:.1f} ms")
+    for i, (T, r) in enumerate(zip(targets, results)):
+        where = f"pose {i}: " if len(results) > 1 else ""
+        console.print(f"{where}target position {np.round(T[:3, 3], 6).tolist()} m, rotation {np.round(T[:3, :3], 6).tolist()}")
+        if r.fixed:
+            console.print(f"locked: {', '.join(f'{k} = {v:g}' for k, v in r.fixed.items())}")
+        if r.status == "unreachable":
+            console.print(f"[bold red]unreachable:[/bold red] {escape(r.message)}")
+            continue
+        found = {"refined": {"q": r.q.tolist(), "position_error": r.fk_error[:, 0].tolist(),
+                             "orientation_error": r.fk_error[:, 1].tolist()}}
+        title = f"{r.message} (pose error <= 1e-10; {r.nstarts} starts)"
+        console.print(solutions_table(found, robot.dof, title, console.width))
+        if r.singular.any():
+            rows = ", ".join(str(j + 1) for j in np.flatnonzero(r.singular))
+            console.print(f"singular: row {rows} stands for a continuum of solutions (one sample of it)")
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="rlns-ik",
@@ -201,27 +262,39 @@ def parser() -> argparse.ArgumentParser:
     )
     p.add_argument("overrides", nargs="*", metavar="key=value", help="overrides of conf/ik.yaml (see below)")
     p.add_argument("--output", choices=("table", "json", "csv"), default="table", help="table (default), or json / csv on stdout for scripts")
+    p.add_argument("--poses", metavar="FILE", help="a batch: .npy or .csv rows of 16 numbers (4x4) or 6 (x,y,z,roll,pitch,yaw)")
+    p.add_argument("--fixed", metavar="NAME=VALUE", action="append", help="lock a joint (name or 0-based index; repeatable)")
     return p
 
 
 EPILOG = """\
 examples:
   rlns-ik robot=ur5 pose="[0.4,0.1,0.3,0,3.14159,0]"
+  rlns-ik robot=panda --fixed panda_joint7=0.3 pose_seed=2 --output json
+  rlns-ik robot=ur5 --poses poses.csv --output csv
   rlns-ik pose="[[1,0,0,0.5],[0,1,0,0.1],[0,0,1,0.2],[0,0,0,1]]" algorithm=pso
-  rlns-ik robot=puma560 pose_seed=3 --output json
 
-keys: robot=puma560|ur5|panda, pose=[x,y,z,roll,pitch,yaw] or a 4x4 (null: a
-random reachable pose from pose_seed=N), end_frame=F, population=1000,
-iterations=300, seed=0, algorithm=<name> (rlns-run --help lists them and their
-parameters), and any problem.* / algorithm.* key (conf/problem/puma560_ik.yaml).
+robots: puma560 (paper Table 10), ur5, panda (7 joints: lock one with --fixed), or
+robot=urdf urdf=PATH end_frame=FRAME (any serial chain of revolute joints).
+
+keys (rlns.solve_ik, the default): robot=NAME, pose=[x,y,z,roll,pitch,yaw] or a
+4x4 (none: a random reachable pose from pose_seed=N), seed=N, end_frame=F,
+urdf=PATH, joint_range=pi|model, a2=M (puma560).
+--poses FILE: .npy or .csv, rows of 16 numbers (a 4x4 row by row) or 6
+(x,y,z,roll,pitch,yaw); a csv may have one header line.
+output: table, json (one object a pose), csv (one solution a row).
+
+the paper's algorithms: algorithm=<name> (rlns-run --help lists them) with
+population=1000, iterations=300, seed=0 and any problem.* / algorithm.* key
+(conf/problem/puma560_ik.yaml): the final population is counted and refined.
 
 exit status: 0 solutions printed; 1 unreachable pose; 2 bad input."""
 
 
 def main(argv: list[str] | None = None) -> None:
-    args = parser().parse_args(list(sys.argv[1:] if argv is None else argv))
+    args = parser().parse_intermixed_args(list(sys.argv[1:] if argv is None else argv))
     console = Console() if args.output == "table" else Console(stderr=True)
-    sys.exit(run(args.overrides, console, args.output))
+    sys.exit(run(args.overrides, console, args.output, args.poses, args.fixed))
 
 
 if __name__ == "__main__":

@@ -272,3 +272,79 @@ def test_joints_off_the_path_to_the_end_frame_are_locked(tmp_path):
     result = solve_ik({"name": "urdf", "urdf": urdf_with(tmp_path, "revolute"), "end_frame": "a"}, IDENTITY)
     # one joint about z cannot reach every pose, but the identity it can: q = 0
     assert result.status == "solved" and np.allclose(result.q, 0.0)
+
+
+# --- rlns-ik on solve_ik -----------------------------------------------------------------
+
+
+def cli(*args, capsys=None):
+    """(exit status, stdout) of ``rlns-ik args`` in this process."""
+    from rlns.ik_cli import main
+
+    with pytest.raises(SystemExit) as exit_:
+        main(list(args))
+    return exit_.value.code, capsys.readouterr().out
+
+
+def test_cli_solves_a_pose_and_a_file_of_poses_with_every_closed_form_solution(tmp_path, capsys):
+    import json
+
+    robot = load_robot(name="ur5")
+    poses, _ = random_poses(robot, 3, seed=8)
+    code, out = cli("robot=ur5", f"pose={poses[0].tolist()}", "--output", "json", capsys=capsys)
+    found = json.loads(out)
+    assert code == 0 and found["status"] == "solved" and found["count"] == len(ur5_ik(poses[0]))
+    assert same_set(np.array([s["q"] for s in found["solutions"]]), ur5_ik(poses[0]))
+    np.save(tmp_path / "poses.npy", poses)
+    xyz_rpy = np.array([[*T[:3, 3], *_rpy(T[:3, :3])] for T in poses])
+    np.savetxt(tmp_path / "poses.csv", xyz_rpy, delimiter=",", header="x,y,z,roll,pitch,yaw", comments="")
+    np.savetxt(tmp_path / "rows16.csv", poses.reshape(3, 16), delimiter=",")
+    for name in ("poses.npy", "poses.csv", "rows16.csv"):
+        code, out = cli("robot=ur5", "--poses", str(tmp_path / name), "--output", "csv", capsys=capsys)
+        rows = np.loadtxt(out.splitlines()[1:], delimiter=",")
+        assert code == 0 and out.startswith("pose,q1,")
+        for i, T in enumerate(poses):
+            assert same_set(rows[rows[:, 0] == i, 1:7], ur5_ik(T), 1e-6), name
+
+
+def _rpy(R):
+    import pinocchio as pin
+
+    return pin.rpy.matrixToRpy(R)
+
+
+def test_cli_locks_a_joint_and_draws_the_pose_of_pose_seed_within_the_lock(capsys):
+    import json
+
+    code, out = cli("robot=panda", "--fixed", "panda_joint7=0.3", "pose_seed=2", "--output", "json", capsys=capsys)
+    found = json.loads(out)
+    assert code == 0 and found["fixed"] == {"panda_joint7": 0.3} and found["count"] >= 1
+    assert all(s["q"][6] == 0.3 for s in found["solutions"])
+    code, out = cli("robot=ur5", "pose_seed=3", capsys=capsys)  # same target as the paper's route draws
+    from rlns.problems.ik import make
+
+    assert code == 0 and f"{len(ur5_ik(make(robot='ur5', pose_seed=3).target.homogeneous))} distinct solutions" in out
+
+
+@pytest.mark.parametrize(
+    "args,status,text",
+    [
+        (["pose=[3,0,0,0,0,0]"], 1, "unreachable"),
+        (["pose=[1,2]"], 2, "pose: expected 6 numbers"),
+        (["robot=panda"], 2, "fixed"),
+        (["robot=ur5", "--fixed", "elbow=1"], 2, "fixed"),
+        (["robot=ur5", "--fixed", "elbow_joint"], 2, "--fixed"),
+        (["robot=ur5", "--poses", "missing.npy"], 2, "--poses"),
+        (["nokey=1"], 2, "nokey"),
+        (["algorithm=random_search", "--fixed", "0=0.1"], 2, "--fixed"),
+    ],
+)
+def test_cli_exit_status_and_message_of_bad_input(args, status, text, capsys):
+    import json
+
+    code, out = cli(*args, "--output", "json", capsys=capsys)
+    assert code == status
+    if status == 2:
+        assert text in json.loads(out)["error"]
+    else:
+        assert json.loads(out)["status"] == text

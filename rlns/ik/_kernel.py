@@ -26,6 +26,10 @@ import numpy as np
 LAMBDA_START = 1e-3
 LAMBDA_MIN = 1e-12
 LAMBDA_MAX = 1e6
+STEP_MAX = 1.0  # rad: a longer step is shortened to this (largest joint change)
+STALL_ERROR = 1e-3  # a start this far (position m + rotation rad) from the pose ...
+STALL_GAIN = 0.99  # ... whose |e|^2 falls by less than 1 % per Jacobian ...
+STALL_STEPS = 5  # ... this many times in a row is at a local minimum: abandoned
 jit = numba.njit(cache=True, nogil=True)
 
 
@@ -64,12 +68,11 @@ def _pose(q, rot, trans, axes, tool_R, tool_t, R, A, Z, O, Re, pe):
 
 
 @jit
-def _residual(Re, pe, Rt, pt, e):
+def _residual(Re, pe, Rt, pt, e, m):
     """``e`` = [position error; rotation vector of ``Rt Re^T``]; returns (|position error|,
-    rotation angle)."""
+    rotation angle). ``m`` is a 3x3 work array."""
     for i in range(3):
         e[i] = pt[i] - pe[i]
-    m = np.empty((3, 3))
     for i in range(3):
         for j in range(3):
             m[i, j] = Rt[i, 0] * Re[j, 0] + Rt[i, 1] * Re[j, 1] + Rt[i, 2] * Re[j, 2]
@@ -155,19 +158,24 @@ def polish(starts, pose_of, Rt, pt, rot, trans, axes, tool_R, tool_t, max_iter, 
         q = q_out[s]
         q[:] = starts[s]
         _pose(q, rot, trans, axes, tool_R, tool_t, R, A, Z, O, Re, pe)
-        perr, rerr = _residual(Re, pe, Rt[k], pt[k], e)
+        perr, rerr = _residual(Re, pe, Rt[k], pt[k], e, R)
         cost = perr * perr + rerr * rerr
-        nfev, lam = 1, LAMBDA_START
+        nfev, lam, slow = 1, LAMBDA_START, 0
         for _ in range(max_iter):
             if perr <= stop_tol and rerr <= stop_tol:
                 break
+            before = cost
             _jacobian(Z, O, pe, J)
             while lam <= LAMBDA_MAX:
                 _damped_step(J, e, lam, H, g, dq)
+                longest = 0.0
                 for a in range(n):
-                    trial[a] = q[a] + dq[a]
+                    longest = max(longest, abs(dq[a]))
+                shrink = min(1.0, STEP_MAX / longest) if longest > 0.0 else 1.0
+                for a in range(n):
+                    trial[a] = q[a] + shrink * dq[a]
                 _pose(trial, rot, trans, axes, tool_R, tool_t, R, A, Z2, O2, Re2, pe2)
-                perr2, rerr2 = _residual(Re2, pe2, Rt[k], pt[k], e2)
+                perr2, rerr2 = _residual(Re2, pe2, Rt[k], pt[k], e2, R)
                 nfev += 1
                 cost2 = perr2 * perr2 + rerr2 * rerr2
                 if cost2 < cost:
@@ -178,6 +186,9 @@ def polish(starts, pose_of, Rt, pt, rot, trans, axes, tool_R, tool_t, max_iter, 
                     break
                 lam *= 8.0
             if lam > LAMBDA_MAX:
+                break
+            slow = slow + 1 if cost > STALL_GAIN * before and perr + rerr > STALL_ERROR else 0
+            if slow >= STALL_STEPS:
                 break
         err_out[s, 0], err_out[s, 1] = perr, rerr
         nfev_out[s] = nfev
