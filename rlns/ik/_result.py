@@ -94,17 +94,30 @@ def _whole_turn_copies(arm: Arm, q_free: np.ndarray) -> np.ndarray:
     return out[np.all(out <= arm.upper, axis=1)]
 
 
-def assemble(arm: Arm, q_free: np.ndarray, R_target, p_target, tol: float, counts: dict) -> IKResult:
-    """The :class:`IKResult` of one pose from its distinct free-joint solutions."""
-    q_free = _whole_turn_copies(arm, q_free.reshape(-1, len(arm.free)))
-    singular, null = singular_rows(arm, q_free) if len(q_free) else (np.zeros(0, bool), None)
-    if singular.any():
-        keep = _one_per_continuum(q_free, singular, null)
-        q_free, singular = q_free[keep], singular[keep]
-    q = arm.full(q_free)
-    error = fk_errors(arm, q, R_target, p_target)
-    ok = np.all(error <= tol, axis=1)
-    q, error, singular = q[ok], error[ok], singular[ok]
+def assemble(arm: Arm, found: list, R_target, p_target, tol: float) -> list[IKResult]:
+    """The :class:`IKResult` of every pose from its distinct free-joint solutions and
+    counts (``found``: one ``(q_free, counts)`` per pose). The Jacobians and the numpy
+    forward kinematics run once on the rows of all poses together."""
+    q_free = [_whole_turn_copies(arm, q.reshape(-1, len(arm.free))) for q, _ in found]
+    sizes = np.array([len(q) for q in q_free])
+    pose_of = np.repeat(np.arange(len(found)), sizes)
+    rows = np.concatenate(q_free)
+    singular, null = singular_rows(arm, rows) if len(rows) else (np.zeros(0, bool), np.zeros((0, len(arm.free))))
+    keep = np.ones(len(rows), dtype=bool)
+    for i in np.unique(pose_of[singular]):
+        part = pose_of == i
+        keep[part] = _one_per_continuum(rows[part], singular[part], null[part])
+    q = arm.full(rows)
+    error = fk_errors(arm, q, R_target[pose_of], p_target[pose_of])
+    keep &= np.all(error <= tol, axis=1)
+    results = []
+    for i, (_, counts) in enumerate(found):
+        part = keep & (pose_of == i)
+        results.append(_result(arm, q[part], error[part], singular[part], counts))
+    return results
+
+
+def _result(arm: Arm, q: np.ndarray, error: np.ndarray, singular: np.ndarray, counts: dict) -> IKResult:
     order = np.lexsort(q.T[::-1])
     q, error, singular = q[order], error[order], singular[order]
     if len(q) == 0:

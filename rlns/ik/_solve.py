@@ -89,7 +89,7 @@ def solve_ik(
         raise ConfigError("fixed", f"{arm.robot.name} has {len(arm.free)} free joints: lock {len(arm.free) - POSE_DIM} "
                           f"with fixed={{name: value}} (joints: {', '.join(arm.names)})")
     found = _search(arm, R_target, p_target, int(seed), starts, min_rounds, max_rounds, max_iter, tol, merge_radius)
-    results = [assemble(arm, q, R_target[i], p_target[i], tol, counts) for i, (q, counts) in enumerate(found)]
+    results = assemble(arm, found, R_target, p_target, tol)
     return results[0] if single else results
 
 

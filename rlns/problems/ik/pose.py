@@ -68,11 +68,11 @@ def pose_to_list(M: pin.SE3) -> list[list[float]]:
 
 
 def rotation_angle(R_target: np.ndarray, R: np.ndarray) -> np.ndarray:
-    """Angle (rad) of ``R_target^T R`` for a batch ``R`` (n, 3, 3), accurate near 0.
+    """Angle (rad) of ``R_target^T R`` for a batch ``R`` (n, 3, 3) (``R_target`` one or n), accurate near 0.
 
     ``atan2(|vee(A - A^T)| / 2, (tr A - 1) / 2)`` instead of ``arccos`` of the trace,
     which loses half the digits for small angles (needed for the 1e-9 refinement test).
     """
-    A = R_target.T @ R
+    A = np.swapaxes(R_target, -1, -2) @ R  # one target (3, 3) or one per row (n, 3, 3)
     vee = np.stack([A[:, 2, 1] - A[:, 1, 2], A[:, 0, 2] - A[:, 2, 0], A[:, 1, 0] - A[:, 0, 1]], axis=1)
     return np.arctan2(0.5 * np.linalg.norm(vee, axis=1), 0.5 * (np.trace(A, axis1=1, axis2=2) - 1.0))
