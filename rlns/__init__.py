@@ -8,7 +8,7 @@
 from __future__ import annotations
 
 __version__ = "0.1.0"
-_LAZY = {"find_optima": "rlns.find", "OptimaResult": "rlns.find", "solve_ik": "rlns.ik", "IKResult": "rlns.ik"}
+_LAZY = {"find_optima": "rlns.find", "OptimaResult": "rlns.find", "solve_ik": "rlns.ik", "IKResult": "rlns.ik", "self_motion": "rlns.ik"}
 
 
 def __getattr__(name: str):

@@ -86,15 +86,15 @@ def _named(name: str) -> Robot:
     return load_robot(name=name)
 
 
-def _joint_index(robot: Robot, key) -> int:
+def _joint_index(robot: Robot, key, field: str = "fixed") -> int:
     names = [robot.model.names[i + 1] for i in range(robot.dof)]
     if isinstance(key, (int, np.integer)) and not isinstance(key, bool):
         if 0 <= key < robot.dof:
             return int(key)
-        raise ConfigError("fixed", f"joint index {key} out of range: {robot.name} has joints 0..{robot.dof - 1}")
+        raise ConfigError(field, f"joint index {key} out of range: {robot.name} has joints 0..{robot.dof - 1}")
     if isinstance(key, str) and key in names:
         return names.index(key)
-    raise ConfigError("fixed", f"unknown joint {key!r}; joints of {robot.name}: {', '.join(names)} (or 0..{robot.dof - 1})")
+    raise ConfigError(field, f"unknown joint {key!r}; joints of {robot.name}: {', '.join(names)} (or 0..{robot.dof - 1})")
 
 
 def lock(robot, fixed: Mapping | None) -> Arm:
