@@ -34,37 +34,47 @@ jit = numba.njit(cache=True, nogil=True)
 
 
 @jit
-def _pose(q, rot, trans, axes, tool_R, tool_t, R, A, Z, O, Re, pe):
+def _pose(q, rot, trans, axes, tool_R, tool_t, Z, O, Re, pe):
     """End rotation ``Re`` and position ``pe`` of ``q``; ``Z[t]``, ``O[t]``: joint t's world
-    axis and origin. ``R`` and ``A`` are 3x3 work arrays."""
-    for i in range(3):
-        pe[i] = 0.0
-        for j in range(3):
-            R[i, j] = 1.0 if i == j else 0.0
+    axis and origin. The running rotation and position are scalars (registers)."""
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
+    px, py, pz = 0.0, 0.0, 0.0
     for t in range(q.shape[0]):
-        for i in range(3):
-            O[t, i] = pe[i] + R[i, 0] * trans[t, 0] + R[i, 1] * trans[t, 1] + R[i, 2] * trans[t, 2]
-            pe[i] = O[t, i]
-        for i in range(3):
-            for j in range(3):
-                A[i, j] = R[i, 0] * rot[t, 0, j] + R[i, 1] * rot[t, 1, j] + R[i, 2] * rot[t, 2, j]
+        tx, ty, tz = trans[t, 0], trans[t, 1], trans[t, 2]
+        px += r00 * tx + r01 * ty + r02 * tz
+        py += r10 * tx + r11 * ty + r12 * tz
+        pz += r20 * tx + r21 * ty + r22 * tz
+        O[t, 0], O[t, 1], O[t, 2] = px, py, pz
+        # A = R rot[t]
+        a00 = r00 * rot[t, 0, 0] + r01 * rot[t, 1, 0] + r02 * rot[t, 2, 0]
+        a01 = r00 * rot[t, 0, 1] + r01 * rot[t, 1, 1] + r02 * rot[t, 2, 1]
+        a02 = r00 * rot[t, 0, 2] + r01 * rot[t, 1, 2] + r02 * rot[t, 2, 2]
+        a10 = r10 * rot[t, 0, 0] + r11 * rot[t, 1, 0] + r12 * rot[t, 2, 0]
+        a11 = r10 * rot[t, 0, 1] + r11 * rot[t, 1, 1] + r12 * rot[t, 2, 1]
+        a12 = r10 * rot[t, 0, 2] + r11 * rot[t, 1, 2] + r12 * rot[t, 2, 2]
+        a20 = r20 * rot[t, 0, 0] + r21 * rot[t, 1, 0] + r22 * rot[t, 2, 0]
+        a21 = r20 * rot[t, 0, 1] + r21 * rot[t, 1, 1] + r22 * rot[t, 2, 1]
+        a22 = r20 * rot[t, 0, 2] + r21 * rot[t, 1, 2] + r22 * rot[t, 2, 2]
         x, y, z = axes[t, 0], axes[t, 1], axes[t, 2]
-        for i in range(3):
-            Z[t, i] = A[i, 0] * x + A[i, 1] * y + A[i, 2] * z
+        Z[t, 0] = a00 * x + a01 * y + a02 * z
+        Z[t, 1] = a10 * x + a11 * y + a12 * z
+        Z[t, 2] = a20 * x + a21 * y + a22 * z
         c, s = np.cos(q[t]), np.sin(q[t])
         v = 1.0 - c
-        r00, r01, r02 = c + x * x * v, x * y * v - z * s, x * z * v + y * s
-        r10, r11, r12 = x * y * v + z * s, c + y * y * v, y * z * v - x * s
-        r20, r21, r22 = x * z * v - y * s, y * z * v + x * s, c + z * z * v
-        for i in range(3):
-            a0, a1, a2 = A[i, 0], A[i, 1], A[i, 2]
-            R[i, 0] = a0 * r00 + a1 * r10 + a2 * r20
-            R[i, 1] = a0 * r01 + a1 * r11 + a2 * r21
-            R[i, 2] = a0 * r02 + a1 * r12 + a2 * r22
-    for i in range(3):
-        pe[i] += R[i, 0] * tool_t[0] + R[i, 1] * tool_t[1] + R[i, 2] * tool_t[2]
-        for j in range(3):
-            Re[i, j] = R[i, 0] * tool_R[0, j] + R[i, 1] * tool_R[1, j] + R[i, 2] * tool_R[2, j]
+        b00, b01, b02 = c + x * x * v, x * y * v - z * s, x * z * v + y * s  # Rodrigues
+        b10, b11, b12 = x * y * v + z * s, c + y * y * v, y * z * v - x * s
+        b20, b21, b22 = x * z * v - y * s, y * z * v + x * s, c + z * z * v
+        r00, r01, r02 = a00 * b00 + a01 * b10 + a02 * b20, a00 * b01 + a01 * b11 + a02 * b21, a00 * b02 + a01 * b12 + a02 * b22
+        r10, r11, r12 = a10 * b00 + a11 * b10 + a12 * b20, a10 * b01 + a11 * b11 + a12 * b21, a10 * b02 + a11 * b12 + a12 * b22
+        r20, r21, r22 = a20 * b00 + a21 * b10 + a22 * b20, a20 * b01 + a21 * b11 + a22 * b21, a20 * b02 + a21 * b12 + a22 * b22
+    tx, ty, tz = tool_t[0], tool_t[1], tool_t[2]
+    pe[0] = px + r00 * tx + r01 * ty + r02 * tz
+    pe[1] = py + r10 * tx + r11 * ty + r12 * tz
+    pe[2] = pz + r20 * tx + r21 * ty + r22 * tz
+    for j in range(3):
+        Re[0, j] = r00 * tool_R[0, j] + r01 * tool_R[1, j] + r02 * tool_R[2, j]
+        Re[1, j] = r10 * tool_R[0, j] + r11 * tool_R[1, j] + r12 * tool_R[2, j]
+        Re[2, j] = r20 * tool_R[0, j] + r21 * tool_R[1, j] + r22 * tool_R[2, j]
 
 
 @jit
@@ -107,26 +117,32 @@ def _jacobian(Z, O, pe, J):
 
 
 @jit
-def _damped_step(J, e, lam, H, g, dq):
-    """``dq = (J^T J + lam I)^-1 J^T e`` by Cholesky of the (n, n) normal matrix."""
+def _normal(J, e, N, g):
+    """The normal matrix ``N = J^T J`` (lower triangle) and ``g = J^T e``, once per Jacobian."""
     n = J.shape[1]
     for a in range(n):
-        g[a] = 0.0
+        s = 0.0
         for r in range(6):
-            g[a] += J[r, a] * e[r]
+            s += J[r, a] * e[r]
+        g[a] = s
         for b in range(a + 1):
             s = 0.0
             for r in range(6):
                 s += J[r, a] * J[r, b]
-            H[a, b] = s
-        H[a, a] += lam
-    for a in range(n):  # in place: H = L L^T, L in the lower triangle
+            N[a, b] = s
+
+
+@jit
+def _damped_step(N, g, lam, H, dq):
+    """``dq = (N + lam I)^-1 g`` by Cholesky (``H`` the work matrix, lower triangle)."""
+    n = N.shape[0]
+    for a in range(n):  # H = L L^T, L in the lower triangle
         for b in range(a):
-            s = H[a, b]
+            s = N[a, b]
             for c in range(b):
                 s -= H[a, c] * H[b, c]
             H[a, b] = s / H[b, b]
-        s = H[a, a]
+        s = N[a, a] + lam
         for c in range(a):
             s -= H[a, c] * H[a, c]
         H[a, a] = np.sqrt(max(s, 1e-300))
@@ -148,17 +164,21 @@ def polish(starts, pose_of, Rt, pt, rot, trans, axes, tool_R, tool_t, max_iter, 
     ``(Rt[pose_of[i]], pt[pose_of[i]])``; writes the end point ``q_out`` (s, n), its
     (position, rotation) errors ``err_out`` (s, 2) and the pose evaluations ``nfev_out``."""
     n = starts.shape[1]
-    R, A = np.empty((3, 3)), np.empty((3, 3))
+    work, Rk, pk, q = np.empty((3, 3)), np.empty((3, 3)), np.empty(3), np.empty(n)
     Z, O, Z2, O2 = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3))
     Re, pe, Re2, pe2 = np.empty((3, 3)), np.empty(3), np.empty((3, 3)), np.empty(3)
     e, e2, J = np.empty(6), np.empty(6), np.empty((6, n))
-    H, g, dq, trial = np.empty((n, n)), np.empty(n), np.empty(n), np.empty(n)
+    N, H, g, dq, trial = np.empty((n, n)), np.empty((n, n)), np.empty(n), np.empty(n), np.empty(n)
     for s in range(starts.shape[0]):
-        k = pose_of[s]
-        q = q_out[s]
-        q[:] = starts[s]
-        _pose(q, rot, trans, axes, tool_R, tool_t, R, A, Z, O, Re, pe)
-        perr, rerr = _residual(Re, pe, Rt[k], pt[k], e, R)
+        k = pose_of[s]  # copied into work arrays: no array views (reference counts) in the loop
+        for i in range(3):
+            pk[i] = pt[k, i]
+            for j in range(3):
+                Rk[i, j] = Rt[k, i, j]
+        for a in range(n):
+            q[a] = starts[s, a]
+        _pose(q, rot, trans, axes, tool_R, tool_t, Z, O, Re, pe)
+        perr, rerr = _residual(Re, pe, Rk, pk, e, work)
         cost = perr * perr + rerr * rerr
         nfev, lam, slow = 1, LAMBDA_START, 0
         for _ in range(max_iter):
@@ -166,21 +186,21 @@ def polish(starts, pose_of, Rt, pt, rot, trans, axes, tool_R, tool_t, max_iter, 
                 break
             before = cost
             _jacobian(Z, O, pe, J)
+            _normal(J, e, N, g)
             while lam <= LAMBDA_MAX:
-                _damped_step(J, e, lam, H, g, dq)
+                _damped_step(N, g, lam, H, dq)
                 longest = 0.0
                 for a in range(n):
                     longest = max(longest, abs(dq[a]))
                 shrink = min(1.0, STEP_MAX / longest) if longest > 0.0 else 1.0
                 for a in range(n):
                     trial[a] = q[a] + shrink * dq[a]
-                _pose(trial, rot, trans, axes, tool_R, tool_t, R, A, Z2, O2, Re2, pe2)
-                perr2, rerr2 = _residual(Re2, pe2, Rt[k], pt[k], e2, R)
+                _pose(trial, rot, trans, axes, tool_R, tool_t, Z2, O2, Re2, pe2)
+                perr2, rerr2 = _residual(Re2, pe2, Rk, pk, e2, work)
                 nfev += 1
                 cost2 = perr2 * perr2 + rerr2 * rerr2
                 if cost2 < cost:
-                    q[:] = trial
-                    Z, Z2, O, O2, Re, Re2, pe, pe2, e, e2 = Z2, Z, O2, O, Re2, Re, pe2, pe, e2, e
+                    q[:], Z[:], O[:], Re[:], pe[:], e[:] = trial, Z2, O2, Re2, pe2, e2
                     perr, rerr, cost = perr2, rerr2, cost2
                     lam = max(lam * 0.2, LAMBDA_MIN)
                     break
@@ -190,6 +210,8 @@ def polish(starts, pose_of, Rt, pt, rot, trans, axes, tool_R, tool_t, max_iter, 
             slow = slow + 1 if cost > STALL_GAIN * before and perr + rerr > STALL_ERROR else 0
             if slow >= STALL_STEPS:
                 break
+        for a in range(n):
+            q_out[s, a] = q[a]
         err_out[s, 0], err_out[s, 1] = perr, rerr
         nfev_out[s] = nfev
 
@@ -198,10 +220,10 @@ def polish(starts, pose_of, Rt, pt, rot, trans, axes, tool_R, tool_t, max_iter, 
 def jacobians(q, rot, trans, axes, tool_R, tool_t, out):
     """The geometric Jacobian (6, n) of every row of ``q`` (k, n) into ``out`` (k, 6, n)."""
     n = q.shape[1]
-    R, A, Z, O = np.empty((3, 3)), np.empty((3, 3)), np.empty((n, 3)), np.empty((n, 3))
+    Z, O = np.empty((n, 3)), np.empty((n, 3))
     Re, pe = np.empty((3, 3)), np.empty(3)
     for s in range(q.shape[0]):
-        _pose(q[s], rot, trans, axes, tool_R, tool_t, R, A, Z, O, Re, pe)
+        _pose(q[s], rot, trans, axes, tool_R, tool_t, Z, O, Re, pe)
         _jacobian(Z, O, pe, out[s])
 
 
