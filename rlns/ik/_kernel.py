@@ -10,7 +10,7 @@ the point ``o_t``, column t is ``[z_t x (p - o_t); z_t]``. The step solves
 ``lambda`` shrinks (x 0.2), else ``lambda`` grows (x 8) and the step is tried again
 (Levenberg-Marquardt). A start stops when both errors are below ``stop_tol``, when
 ``lambda`` exceeds ``LAMBDA_MAX`` (a local minimum of ``|e|``: the pose is not reached
-from there) or after ``max_iter`` Jacobians. Near a solution ``log`` differs from the
+from there), when ``|e|^2`` stalls (``STALL_*``) or after ``max_iter`` Jacobians. Near a solution ``log`` differs from the
 linearised rotation error by O(|e|^2), so the convergence stays quadratic.
 
 The chain is the one of :class:`rlns.problems.ik.chain.SerialChain`: joint placement
@@ -27,9 +27,11 @@ LAMBDA_START = 1e-3
 LAMBDA_MIN = 1e-12
 LAMBDA_MAX = 1e6
 STEP_MAX = 1.0  # rad: a longer step is shortened to this (largest joint change)
-STALL_ERROR = 1e-3  # a start this far (position m + rotation rad) from the pose ...
+STALL_ERROR = 1e-9  # a start this far (position m + rotation rad) from the pose ...
 STALL_GAIN = 0.99  # ... whose |e|^2 falls by less than 1 % per Jacobian ...
-STALL_STEPS = 5  # ... this many times in a row is at a local minimum: abandoned
+STALL_STEPS = 5  # ... this many times in a row is abandoned (a local minimum, or a crawl
+# between two solutions a few 0.01 rad apart near a singular pose: was 1e-3, and one such
+# PUMA560 pose took 87 424 evaluations, 61 155 with 1e-9, coverage unchanged: docs/ik.md)
 jit = numba.njit(cache=True, nogil=True)
 
 
