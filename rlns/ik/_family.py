@@ -20,10 +20,10 @@ import dataclasses
 from collections.abc import Mapping
 
 import numpy as np
-from scipy.optimize import OptimizeResult
 
 from rlns.errors import ConfigError
 from rlns.ik._arm import _joint_index, resolve_robot
+from rlns.ik._result import Record
 from rlns.ik._solve import POSE_DIM, _positive_float, _positive_int, solve_ik
 from rlns.ik._targets import targets
 
@@ -38,7 +38,7 @@ class Branch:
     range: tuple[float, float]
 
 
-class SelfMotion(OptimizeResult):
+class SelfMotion(Record):
     """``joint`` the swept joint's name, ``grid`` (m,) its values, ``slices`` the m
     :class:`rlns.ik.IKResult` (one per grid value), ``branches`` the :class:`Branch` es,
     longest first; ``nfev`` the pose evaluations of all slices."""

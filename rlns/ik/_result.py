@@ -1,4 +1,4 @@
-"""The answer of :func:`rlns.solve_ik` for one pose, scipy ``OptimizeResult`` style, and
+"""The answer of :func:`rlns.solve_ik` for one pose (a :class:`Record`, scipy ``OptimizeResult`` style), and
 how it is assembled from the distinct solutions the search kept.
 
 Every reported row is checked again by the numpy forward kinematics of
@@ -17,7 +17,6 @@ from __future__ import annotations
 import itertools
 
 import numpy as np
-from scipy.optimize import OptimizeResult
 
 from rlns.ik import _kernel
 from rlns.ik._arm import Arm
@@ -28,7 +27,38 @@ ALONG_NULL = 1e-6  # rad: two singular rows whose difference is this close to th
 STATUSES = ("solved", "singular", "unreachable")
 
 
-class IKResult(OptimizeResult):
+class Record(dict):
+    """A dict whose keys are also attributes, printed one key a line, the keys of
+    ``_order_keys`` first: scipy's ``OptimizeResult`` habit without importing
+    ``scipy.optimize`` (1.5 s of rlns-ik's 5 s start on a loaded 2-core machine)."""
+
+    _order_keys: list[str] = []
+
+    def __getattr__(self, name):
+        try:
+            return self[name]
+        except KeyError:
+            raise AttributeError(name) from None
+
+    __setattr__ = dict.__setitem__
+    __delattr__ = dict.__delitem__
+
+    def __dir__(self):
+        return list(self.keys())
+
+    def __repr__(self) -> str:
+        if not self:
+            return f"{type(self).__name__}()"
+        keys = sorted(self, key=lambda k: (self._order_keys.index(k) if k in self._order_keys else len(self._order_keys), str(k)))
+        width = max(len(str(k)) for k in keys) + 1
+        lines = []
+        for k in keys:
+            text = repr(self[k]).replace("\n", "\n" + " " * (width + 2))
+            lines.append(f"{str(k).rjust(width)}: {text}")
+        return "\n".join(lines)
+
+
+class IKResult(Record):
     """Every distinct solution of one pose within the joint limits.
 
     ``q`` (k, n): the solutions, all n joints (locked ones at their value), sorted
