@@ -8,13 +8,11 @@ import pytest
 
 import rlns
 from ik_closed_form import puma560_ik, ur5_ik, wrap
+from ik_reference import modified_ur5, second_method
 from rlns.errors import ConfigError
 from rlns.ik import IKResult, solve_ik
-from rlns.params import build_params
 from rlns.problems.ik import load_robot
-from rlns.problems.ik.problem import IKParams, IKProblem
 from rlns.problems.ik.robots import URDF_ROBOTS, robots_dir
-from rlns.problems.ik.solutions import refined_solutions
 
 TOL = 1e-10  # solve_ik's default: every returned row reaches the pose within it
 
@@ -44,15 +42,6 @@ def same_set(found: np.ndarray, truth: np.ndarray, tol: float = 1e-7) -> bool:
         return True
     d = np.linalg.norm(wrap(found[:, None, :] - truth[None, :, :]), axis=2)
     return bool(np.all(d.min(axis=0) <= tol) and np.all(d.min(axis=1) <= tol))
-
-
-def second_method(robot, T, starts, seed):
-    """The package's other polish (pinocchio's frame Jacobian and log6, one start at a
-    time: rlns.problems.ik.solutions) from many uniform starts."""
-    params = build_params(IKParams, {"pose": T, "candidate_position_tol": 10.0, "candidate_orientation_tol": 4.0},
-                          prefix="problem")
-    problem = IKProblem(robot, params)
-    return refined_solutions(problem, problem.sample_uniform(starts, np.random.default_rng(seed))).q
 
 
 def check_rows(result: IKResult, robot) -> None:
@@ -155,19 +144,6 @@ def test_joint_ranges_wider_than_a_turn_hold_each_solution_once_per_turn():
 
 
 # --- a URDF arm no analytic decomposition covers ---------------------------------------
-
-
-def modified_ur5(tmp_path):
-    """UR5 with wrist 1 tilted by 0.3 rad and wrist 3 offset by 4 cm: axes 2-4 are no longer
-    parallel and the wrist axes do not meet (EAIK 1.2.2: no known decomposition, docs/ik.md)."""
-    text = (robots_dir() / URDF_ROBOTS["ur5"][0]).read_text()
-    for old, new in [('rpy="0.0 1.57079632679 0.0" xyz="0.0 0.0 0.39225"', 'rpy="0.3 1.57079632679 0.0" xyz="0.0 0.0 0.39225"'),
-                     ('rpy="0.0 0.0 0.0" xyz="0.0 0.0 0.09465"', 'rpy="0.0 0.0 0.0" xyz="0.04 0.0 0.09465"')]:
-        assert text.count(old) == 1
-        text = text.replace(old, new)
-    path = tmp_path / "ur5_modified.urdf"
-    path.write_text(text)
-    return path
 
 
 def test_urdf_arm_without_special_geometry_matches_a_second_method(tmp_path):

@@ -6,13 +6,16 @@ Per robot: median process CPU time per pose (one pose a call, after a warm-up ca
 same for one call on the batch of 100, coverage of the reference set (its solutions
 within the joint limits, matched to 1e-6 rad), rows that match no reference solution,
 poses with two rows closer than the merge radius, the largest FK error, and EAIK's
-median time. ``python -m runners.bench ik_solve``; ``python -m runners.benchmarks.ik_solve``
+median time. Then the UR5 changed so that EAIK has no decomposition (tests/ik_reference.py)
+on 20 poses, against a second polish from 1000 starts a pose.
+``python -m runners.bench ik_solve``; ``python -m runners.benchmarks.ik_solve``
 prints the markdown table of docs/ik.md.
 """
 
 from __future__ import annotations
 
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -27,6 +30,8 @@ SEED = 39
 MATCH = 1e-6  # rad, wrapped joint distance: a returned row is a reference solution
 PANDA_LOCKED = 6  # joint 7, 0-based (the joint EAIK's examples lock)
 ROBOTS = ("puma560", "ur5", "panda")
+MODIFIED_POSES = 20
+SECOND_STARTS = 1000
 
 
 def _poses(robot, rng):
@@ -90,8 +95,11 @@ def _eaik_sets(robot, T, fixed_value):
     return sets, float(np.median(times))
 
 
+TESTS = Path(__file__).resolve().parents[2] / "tests"
+
+
 def _closed_form_sets(name, T):
-    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tests"))
+    sys.path.insert(0, str(TESTS))
     from ik_closed_form import puma560_ik, ur5_ik
 
     solver = {"puma560": puma560_ik, "ur5": ur5_ik}[name]
@@ -143,6 +151,33 @@ def measure(name: str) -> dict:
     return row
 
 
+def measure_modified() -> dict:
+    """The UR5 of tests/ik_reference.py (wrist 1 tilted, wrist 3 offset: EAIK has no
+    decomposition for it) on MODIFIED_POSES poses, against the second polish (pinocchio,
+    one start at a time, SECOND_STARTS uniform starts)."""
+    sys.path.insert(0, str(TESTS))
+    from ik_reference import modified_ur5, second_method
+
+    with tempfile.TemporaryDirectory() as folder:
+        spec = {"name": "urdf", "urdf": str(modified_ur5(Path(folder))), "end_frame": "tool0", "joint_range": "pi"}
+        robot = load_robot(**spec)
+    T, _ = _poses(robot, np.random.default_rng(SEED))
+    T = T[:MODIFIED_POSES]
+    solve_ik(robot, T[0])
+    results, times = [], []
+    for M in T:
+        start = time.process_time()
+        results.append(solve_ik(robot, M))
+        times.append(time.process_time() - start)
+    model = eaik_robot(robot)
+    decomposed = None if model is None else bool(model.has_known_decomposition())
+    reference = [second_method(robot, M, SECOND_STARTS, seed=0) for M in T]
+    return {"robot": f"ur5 modified ({MODIFIED_POSES} poses)", "ms": 1e3 * float(np.median(times)), "ms_max": 1e3 * max(times),
+            "solutions": sum(len(r.q) for r in results), "duplicates": sum(_has_duplicates(r.q) for r in results),
+            "fk_error": max(float(r.fk_error.max()) if len(r.q) else 0.0 for r in results),
+            "second": _coverage(results, reference), "eaik_decomposes": decomposed}
+
+
 def _has_duplicates(q) -> bool:
     if len(q) < 2:
         return False
@@ -171,6 +206,11 @@ def run() -> list[dict]:
             rows.append({"name": f"{m['robot']}: EAIK", "value": "not installed", "unit": "", "note": "pip install rlns[peers]"})
         if "closed_form" in m:
             rows.append({"name": f"{m['robot']}: coverage of the closed forms", "value": _ratio(m["closed_form"]), "unit": "", "note": ""})
+    m = measure_modified()
+    rows.append({"name": f"{m['robot']}: time per pose, median", "value": m["ms"], "unit": "ms CPU",
+                 "note": f"max {m['ms_max']:.1f} ms; EAIK decomposes it: {m['eaik_decomposes']}"})
+    rows.append({"name": f"{m['robot']}: coverage of the second polish", "value": _ratio(m["second"]), "unit": "",
+                 "note": f"{SECOND_STARTS} starts a pose; max FK error {m['fk_error']:.1e}"})
     return rows
 
 
@@ -185,6 +225,10 @@ def markdown() -> str:
         batch = f"{m['batch_ms']:.2f}" if "batch_ms" in m else "-"
         lines.append(f"| {m['robot']} | {m['ms']:.2f} ({m['ms_max']:.0f}) | {batch} | {eaik} | {cov} | {closed} "
                      f"| {m['fk_error']:.1e} | {m['duplicates']} |")
+    m = measure_modified()
+    eaik = "not installed" if m["eaik_decomposes"] is None else ("decomposes it" if m["eaik_decomposes"] else "no decomposition")
+    lines.append(f"| {m['robot']} | {m['ms']:.2f} ({m['ms_max']:.0f}) | - | {eaik} | - "
+                 f"| second polish: {_ratio(m['second'])} | {m['fk_error']:.1e} | {m['duplicates']} |")
     return "\n".join(lines)
 
 
