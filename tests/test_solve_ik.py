@@ -3,6 +3,9 @@ ik_closed_form.py, locked joints, URDF arms checked by a second method, and bad 
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -10,7 +13,7 @@ import rlns
 from ik_closed_form import puma560_ik, ur5_ik, wrap
 from ik_reference import modified_ur5, second_method
 from rlns.errors import ConfigError
-from rlns.ik import IKResult, solve_ik
+from rlns.ik import IKResult, self_motion, solve_ik
 from rlns.problems.ik import load_robot
 from rlns.problems.ik.robots import URDF_ROBOTS, robots_dir
 
@@ -83,8 +86,18 @@ def test_a_batch_answers_each_pose_as_alone_and_the_seed_fixes_the_answer():
     assert same_set(other.q, again.q, 1e-9) and other.nfev != again.nfev  # other starts, same set
 
 
+def test_the_readme_example_runs_and_gets_the_eight_solutions_it_promises():
+    text = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    code = next(b for b in re.findall(r"```python\n(.*?)```", text, flags=re.S) if 'solve_ik("ur5", T)' in b)
+    scope: dict = {}
+    exec(compile(code, "README.md", "exec"), scope)
+    r = scope["r"]
+    assert r.q.shape == (8, 6) and r.status == "solved" and np.all(r.fk_error <= TOL)
+    assert same_set(r.q, ur5_ik(scope["T"])) and len(scope["rs"]) == 2
+
+
 def test_public_api_is_re_exported_lazily():
-    assert rlns.solve_ik is solve_ik and rlns.IKResult is IKResult
+    assert rlns.solve_ik is solve_ik and rlns.IKResult is IKResult and rlns.self_motion is self_motion
 
 
 # --- locked joints, singular and unreachable poses ------------------------------------
