@@ -222,6 +222,9 @@ def run_solve_ik(overrides: list[str], console: Console, output: str, poses: str
     except ConfigError as err:
         return _fail(console, output, EXIT_BAD_INPUT, f"[bold red]error:[/bold red] {escape(str(err))}", str(err))
     unreachable = sum(r.status == "unreachable" for r in results)
+    if poses is None and unreachable:  # one pose: an error, like the paper's route
+        text = f"the pose is unreachable for {robot.name}: {results[0].message}"
+        return _fail(console, output, EXIT_UNREACHABLE, f"[bold red]no solution:[/bold red] {escape(text)}", text)
     if output == "json":
         print(json_text(robot, targets, results, seconds))
     elif output == "csv":

@@ -23,6 +23,7 @@ from rlns.errors import ConfigError
 
 ROBOT_FIELDS = ("end_frame", "urdf", "joint_range", "a2")
 KEYS = ("robot", "pose", "pose_seed", "seed", *ROBOT_FIELDS)
+PAPER_KEYS = ("algorithm", "population", "iterations", "algorithm.*", "problem.*")  # the paper's route (rlns.ik_cli)
 
 
 def parse_overrides(overrides: list[str]) -> dict:
@@ -34,7 +35,7 @@ def parse_overrides(overrides: list[str]) -> dict:
         key, sep, value = item.partition("=")
         key = key.removeprefix("problem.robot.")
         if not sep or key not in KEYS:
-            raise ConfigError(key or item, f"unknown key; keys: {', '.join(KEYS)} (or algorithm=<name> for the paper's algorithms)")
+            raise ConfigError(key or item, _unknown(key))
         try:
             out[key] = yaml.safe_load(value)
         except yaml.YAMLError as err:
@@ -131,6 +132,14 @@ def to_dict(result, target: np.ndarray, seconds: float) -> dict:
         "seed": result.seed,
         "seconds": seconds,
     }
+
+
+def _unknown(key: str) -> str:
+    import difflib
+
+    close = difflib.get_close_matches(key, KEYS + PAPER_KEYS[:3], n=1)
+    hint = f"did you mean {close[0]}? " if close else ""
+    return f"unknown key; {hint}allowed: {', '.join(KEYS + PAPER_KEYS)} (the last ones run the paper's algorithms)"
 
 
 def solve(overrides: list[str], poses_file: str | None, fixed_items: list[str] | None):

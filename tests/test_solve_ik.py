@@ -332,8 +332,9 @@ def test_cli_exit_status_and_message_of_bad_input(args, status, text, capsys):
     import json
 
     code, out = cli(*args, "--output", "json", capsys=capsys)
-    assert code == status
+    error = json.loads(out)  # one pose: an error is a JSON object {error, kind, exit_status}
+    assert code == status == error["exit_status"]
     if status == 2:
-        assert text in json.loads(out)["error"]
+        assert text in error["error"] and error["kind"] == "bad_input"
     else:
-        assert json.loads(out)["status"] == text
+        assert error["kind"] == text and "position error" in error["error"]
