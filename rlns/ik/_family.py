@@ -91,17 +91,14 @@ def _link(rows: list[np.ndarray], values: np.ndarray, index: int, jump: float) -
             last = rows[branch[-1][0]][branch[-1][1]]
             d = np.linalg.norm(_wrapped(np.delete(q - last, index, axis=1)), axis=1)
             pairs += [(d[r], b, r) for r in np.flatnonzero(d <= jump)]
-        used_b, used_r, linked = set(), set(), {}
+        used_r, linked = set(), {}  # linked: open branch -> row of slice j
         for _, b, r in sorted(pairs):
-            if b not in used_b and r not in used_r:
-                used_b.add(b)
+            if b not in linked and r not in used_r:
                 used_r.add(r)
                 linked[b] = r
-        next_open = []
-        for b, branch in enumerate(open_):
-            (next_open if b in linked else done).append(branch + [(j, linked[b])] if b in linked else branch)
-        next_open += [[(j, r)] for r in range(len(q)) if r not in used_r]
-        open_ = next_open
+        done += [branch for b, branch in enumerate(open_) if b not in linked]
+        open_ = [branch + [(j, linked[b])] for b, branch in enumerate(open_) if b in linked]
+        open_ += [[(j, r)] for r in range(len(q)) if r not in used_r]
     out = []
     for branch in done + open_:
         s = np.array([j for j, _ in branch])
