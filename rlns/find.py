@@ -300,7 +300,7 @@ def _run(problem, algo, budget, left, n, seed, polish, radius, callback, keep, a
             stopped.append(info.nit)
         return bool(asked)
 
-    answers, iterations, runs, run = [], 0, 0, None  # answers: each replicate's (X, f), finite, scaled
+    answers, iterations, runs, run = [], 0, 0, None  # answers: each replicate's (X, f), scaled
     start = scaled.evaluations
     budgets = schedule(left, n, keep)
     for k, share in enumerate(budgets):
@@ -311,8 +311,7 @@ def _run(problem, algo, budget, left, n, seed, polish, radius, callback, keep, a
         shifted = None if callback is None else (lambda state, base, offset=iterations: stop(state, offset + base))
         run = search(algo, scaled, population=n, seed=replicate_seed(seed, k), budget=give,
                      observe=discovery.observe, stop=shifted)
-        ok = np.isfinite(run.f)
-        answers.append((run.X[ok], run.f[ok]))
+        answers.append((run.X, run.f))  # +inf points reach nothing (reached, value_reached)
         discovery.record(run.X, run.f)  # what this replicate ended with, at the evaluations used so far
         iterations, runs = iterations + run.iterations, runs + run.runs
         if stopped:
