@@ -17,7 +17,7 @@ ifeq ($(origin RLNS_CEC2013_DATA), undefined)
   endif
 endif
 
-.PHONY: install test bench run reproduce-tables league baseline clean
+.PHONY: install lint test bench run reproduce-tables league baseline clean
 
 # every extra by default (as .ci/run): the launcher tests (Ray, Slurm) run, none is skipped;
 # EXTRAS=test installs the lean set (those two test files then skip, saying why)
@@ -26,6 +26,10 @@ install:
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --upgrade pip
 	$(BIN)/pip install -e ".[$(EXTRAS)]"
+
+# ruff (the rule set: pyproject's [tool.ruff.lint])
+lint:
+	$(BIN)/ruff check .
 
 # one worker per core (pytest-xdist), each test file on one worker (module fixtures built once);
 # PYTEST_ARGS adds pytest options (e.g. -m "not slow")

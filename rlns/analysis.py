@@ -185,7 +185,7 @@ def code_versions(runs: pd.DataFrame) -> list[str]:
         if column not in runs:
             continue
         coded = runs.assign(code=[short(_digest(c)) for c in runs[column]])
-        for (experiment, problem, algorithm, cfg), g in coded.groupby(CELL, sort=False):
+        for (_experiment, problem, algorithm, cfg), g in coded.groupby(CELL, sort=False):
             if g["code"].nunique() > 1:
                 parts = [f"{code} (seeds {', '.join(map(str, sorted(rows['seed'])))})" for code, rows in g.groupby("code")]
                 lines.append(

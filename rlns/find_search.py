@@ -42,8 +42,8 @@ def search(algo, problem, *, population: int, seed: int, budget: int, observe, s
         asked = []
 
         def shifted(state, base=iterations):
-            asked.append(stop(state, base))
-            return asked[-1]
+            asked.append(stop(state, base))  # noqa: B023 (called by the minimize below, in this iteration)
+            return asked[-1]  # noqa: B023 (likewise)
 
         run = minimize(algo, problem, population=population, seed=run_seed, max_evaluations=left, observe=observe, stop=None if stop is None else shifted)
         rX, rf = np.asarray(run.X, dtype=float).reshape(-1, problem.dim), np.asarray(run.f, dtype=float)

@@ -108,7 +108,8 @@ def make_run_help(conf_dir: Path, overrides: list[str]) -> str:
 
     from hydra import compose, initialize_config_dir
 
-    from rlns import catalogue, config, plugins  # config: registers run_schema, which compose needs
+    from rlns import catalogue, plugins
+    from rlns import config  # noqa: F401 (imported for its side effect: registers run_schema, which compose needs)
     from rlns.params import describe
     from rlns.settings import Budget, Metrics, Runner, RunConfig
 

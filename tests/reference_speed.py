@@ -19,7 +19,7 @@ import numpy as np
 
 from rlns.problems.cec2013 import FUNCTIONS, make
 from rlns.problems.cec2013_data import data_folder
-from runners.benchmarks.cec2013 import POINTS, REPEATS, _best_cpu
+from runners.benchmarks.cec2013 import POINTS, _best_cpu
 
 REFERENCE_POINTS = 300
 
@@ -38,7 +38,7 @@ def main() -> int:
     for number in FUNCTIONS:
         problem = make(number)
         X = problem.sample_uniform(POINTS, rng)
-        rate = POINTS / _best_cpu(lambda: problem.evaluate(X))
+        rate = POINTS / _best_cpu(lambda: problem.evaluate(X))  # noqa: B023 (timed at once, in this iteration)
         old = os.getcwd()
         os.chdir(folder.parent)  # the reference reads data/ relative to the working directory
         try:
@@ -46,7 +46,7 @@ def main() -> int:
         finally:
             os.chdir(old)
         sub = X[:REFERENCE_POINTS]
-        ref_rate = REFERENCE_POINTS / _best_cpu(lambda: [ref.evaluate(x) for x in sub])
+        ref_rate = REFERENCE_POINTS / _best_cpu(lambda: [ref.evaluate(x) for x in sub])  # noqa: B023 (timed at once)
         print(f"{problem.name:>12} {rate:14.4g} {ref_rate:18.4g} {rate / ref_rate:8.1f}x")
     return 0
 

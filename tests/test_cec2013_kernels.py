@@ -58,7 +58,7 @@ def test_values_near_the_optima_match_reference(cec2013_data_dir, cec2013_refere
     Reference, _ = cec2013_reference
     ref, p = Reference(number), make(number, cec2013_data_dir)
     rng = np.random.default_rng(200 + number)
-    O = p.composition.O
+    O = p.composition.O  # noqa: E741 (the organisers' name of the optima)
     X = np.concatenate([O[rng.integers(len(O), size=100)] + scale * rng.standard_normal((100, p.dim))
                         for scale in (1e-6, 1e-3, 1e-2, 1e-1, 1.0)])  # fmt: skip
     X = np.clip(X, p.lower, p.upper)

@@ -179,7 +179,7 @@ def test_amalgam_univariate_converges_on_a_sphere():
     s = core.start([(X[order], f[order])], edge=1.0)
     size, rows = recommended_size(4), np.array([0])
     assert size == 20  # 10 sqrt(4)
-    for generation in range(400):
+    for generation in range(400):  # noqa: B007 (read after the loop: it stopped before 400)
         if core.terminated(s, rows)[0]:
             break
         new = core.sample(s, rows, size, problem, rng)

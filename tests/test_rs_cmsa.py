@@ -12,7 +12,7 @@ import pytest
 
 from rlns.algorithms import taboo
 from rlns.algorithms.base import Task
-from rlns.algorithms.cmsa import Strategy, Subpopulation
+from rlns.algorithms.cmsa import Subpopulation
 from rlns.algorithms.rs_cmsa import RSCMSA
 from rlns.algorithms.rs_cmsa_esii import ESIIState, RSCMSAESII
 from rlns.catalogue import get_algorithm, get_problem

@@ -132,7 +132,7 @@ def test_every_command_answers_help_and_rlns_run_lists_groups_and_parameters_wit
     text = texts["rlns-run"]
     assert "algorithm: cde, clpso" in text and "(default ssa_rlns)" in text and "runner: local, ray" in text
     assert "budget.population = 1000" in text and "metrics.accuracy = 0.1" in text
-    for name, default, doc in describe(catalogue.algorithm_class("cde").Params):
+    for name, _default, doc in describe(catalogue.algorithm_class("cde").Params):
         assert f"{name} = " in text and doc.split()[0] in text
     assert " ssa_rlns (rlns.algorithms.ssa_rlns.SSARLNS)" in text and "producer_fraction = 0.2" in text
     assert max(map(len, text.splitlines())) <= 80

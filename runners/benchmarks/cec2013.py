@@ -26,7 +26,7 @@ def _best_cpu(fn) -> float:
 
 def run() -> list[dict]:
     try:
-        folder = data_folder(None)
+        data_folder(None)
     except Exception as err:  # no data configured: nothing to measure
         return [{"name": "cec2013 suite", "value": "skipped", "note": str(err)[:120]}]
     rows = []
@@ -34,7 +34,7 @@ def run() -> list[dict]:
     for number in FUNCTIONS:
         problem = make(number)
         X = problem.sample_uniform(POINTS, rng)
-        rate = POINTS / _best_cpu(lambda: problem.evaluate(X))
+        rate = POINTS / _best_cpu(lambda: problem.evaluate(X))  # noqa: B023 (timed at once, in this iteration)
         note = f"D={problem.dim}, {POINTS} points per call, best of {REPEATS}"
         rows.append({"name": f"{problem.name} evaluations", "value": rate, "unit": "evals/s (CPU)", "note": note})
     return rows

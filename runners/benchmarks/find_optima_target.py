@@ -72,7 +72,9 @@ def _product(values, d: int) -> np.ndarray:
 def _shubert_minima() -> np.ndarray:
     """Shubert 2-D is ``g(x) g(y)``: its global minima pair a global minimum of ``g`` with a
     global maximum (3 + 3 of each in [-10, 10], so 18)."""
-    g = lambda x: float(np.sum(np.arange(1, 6) * np.cos((np.arange(1, 6) + 1) * x + np.arange(1, 6))))
+    def g(x):
+        return float(np.sum(np.arange(1, 6) * np.cos((np.arange(1, 6) + 1) * x + np.arange(1, 6))))
+
     low = _grid_minima(lambda X: np.array([g(x[0]) for x in X]), [(-10, 10)], 150, True)[:, 0]
     high = _grid_minima(lambda X: np.array([-g(x[0]) for x in X]), [(-10, 10)], 150, True)[:, 0]
     return np.array([p for a, b in itertools.product(low, high) for p in ((a, b), (b, a))])

@@ -58,7 +58,8 @@ def port_runs(function: int, runs: int, mode: str, repeats: int = 1) -> list[dic
     for seed in range(runs):
         results = []
         seconds = best_cpu_seconds(
-            lambda: results.append(minimize(alg, problem, population=1, seed=seed, max_evaluations=problem.max_evaluations)), repeats
+            lambda: results.append(minimize(alg, problem, population=1, seed=seed, max_evaluations=problem.max_evaluations)),  # noqa: B023 (timed at once, in this iteration)
+            repeats,
         )
         res = results[-1]
         found = cec2013_count(res.X, res.f, problem, ACCURACY) if len(res.f) else 0
