@@ -27,9 +27,10 @@ install:
 	$(BIN)/pip install --upgrade pip
 	$(BIN)/pip install -e ".[$(EXTRAS)]"
 
-# ruff (the rule set: pyproject's [tool.ruff.lint])
+# ruff (the rule set: pyproject's [tool.ruff.lint]), then the layers (import-linter: [tool.importlinter])
 lint:
 	$(BIN)/ruff check .
+	$(BIN)/lint-imports
 
 # one worker per core (pytest-xdist), each test file on one worker (module fixtures built once);
 # PYTEST_ARGS adds pytest options (e.g. -m "not slow")

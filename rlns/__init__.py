@@ -6,7 +6,8 @@
 
 from __future__ import annotations
 
-__version__ = "0.1.0"
+from rlns.version import __version__ as __version__  # re-exported: rlns.__version__
+
 _LAZY = ("find_optima", "OptimaResult")
 
 

@@ -37,7 +37,7 @@ def _own_budget(problem) -> tuple[int | None, int]:
     from rlns.problems.function import FunctionProblem
 
     if problem.max_evaluations is None and isinstance(problem, FunctionProblem):
-        from rlns.find import EVALUATIONS_PER_DIM, POPULATION_RULE
+        from rlns.function_budget import EVALUATIONS_PER_DIM, POPULATION_RULE
 
         return EVALUATIONS_PER_DIM * problem.dim, POPULATION_RULE
     return problem.max_evaluations, EVALUATIONS_PER_INDIVIDUAL

@@ -26,8 +26,7 @@ from typing import Any
 
 import numpy as np
 
-import rlns
-from rlns import catalogue, code_identity, executors
+from rlns import catalogue, code_identity, executors, version
 from rlns import metrics as M
 from rlns.errors import DataFallbackWarning
 from rlns.optimize import minimize
@@ -142,7 +141,7 @@ def hashed_problem(problem_cfg: dict) -> dict:
 
 def provenance() -> dict:
     """Package version and the git commit of the code that runs (with a dirty flag)."""
-    root = Path(rlns.__file__).resolve().parents[1]
+    root = Path(version.__file__).resolve().parents[1]
 
     def git(*args: str) -> str | None:
         try:
@@ -155,7 +154,7 @@ def provenance() -> dict:
     status = git("status", "--porcelain", "--untracked-files=no")
     if commit != "unknown" and status:
         commit += "-dirty"
-    return {"package_version": rlns.__version__, "git_commit": commit}
+    return {"package_version": version.__version__, "git_commit": commit}
 
 
 @functools.lru_cache(maxsize=8)

@@ -61,16 +61,15 @@ from rlns.find_polish import polish_all
 from rlns.find_probe import probe, probe_rng
 from rlns.find_record import DISCOVERY_SHARE, SATURATION_SHARE, SPREAD_SAMPLE, Discovery, ScaledProblem, value_spread
 from rlns.find_search import search
+from rlns.function_budget import EVALUATIONS_PER_DIM, POPULATION_RULE
 from rlns.niches import seed_merge
 from rlns.objective import Objective
 from rlns.problems.function import FunctionProblem
 
 DEFAULT_ALGORITHM = {"global": "hillvallea", "all": "cde"}  # by keep=
 POLISH_SHARE = 0.1  # of max_evaluations reserved for polishing when polish=True
-EVALUATIONS_PER_DIM = 10_000  # default max_evaluations = this x dimension
 RADIUS_SHARE = 0.01  # default radius = this x the box diagonal
 KEEP = ("global", "all")
-POPULATION_RULE = 200  # default population = algorithm budget // this (at least its minimum)
 
 
 class OptimaResult(OptimizeResult):

@@ -32,7 +32,7 @@ from rlns.league_data import LEVELS, LeagueInputError, cells_from_runs, publishe
 from rlns.platform_info import exec_portable, portable_requested
 from rlns.platform_report import describe_platforms, platform_mixes
 from rlns.results import write_atomic
-from rlns.run_cli import EXIT_INTERRUPTED
+from rlns.exit_codes import EXIT_INTERRUPTED
 from rlns.problems.cec2013 import FUNCTIONS
 
 ALGORITHMS = [
@@ -59,10 +59,10 @@ def validated_cells(algorithms: list[str], extra: list[str]) -> dict[tuple[str, 
     from hydra import compose, initialize_config_dir
 
     from rlns.config import validate
-    from rlns.run_cli import CONF_DIR
+    from rlns.conf import CONF_DIR
 
     out = {}
-    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         for algorithm in algorithms:
             for k in FUNCTIONS:
                 v = validate(compose("config", overrides=["+experiment=cec2013", f"algorithm={algorithm}", f"problem.function={k}", *extra]))

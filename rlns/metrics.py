@@ -21,16 +21,24 @@ every global optimum, ANOF = mean number found per run.
 from __future__ import annotations
 
 import dataclasses
+from typing import Protocol
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from rlns.errors import ConfigError
 from rlns.niches import seed_merge
-from rlns.problems.base import Problem
-from rlns.settings import METRIC_METHODS as METHODS  # defined with the schema (rlns.settings)
 
 DEFAULT_ACCURACY = 0.1
+METHODS = ("paper", "cec2013")  # how optima are counted (the module docstring; metrics.method)
+
+
+class Problem(Protocol):
+    """What the metrics read of a problem (every rlns.problems.base.Problem has it)."""
+
+    name: str
+    f_star: float
+    global_optima: np.ndarray
+    niche_radius: float | None
 
 
 def _radius(problem: Problem, radius: float | None) -> float:
@@ -44,6 +52,8 @@ def found_optima(
     X: np.ndarray, f: np.ndarray, problem: Problem, accuracy: float = DEFAULT_ACCURACY, radius: float | None = None
 ) -> np.ndarray:
     """Boolean mask (k,) over ``problem.global_optima``: which were found (paper method)."""
+    from scipy.spatial import cKDTree  # here: rlns.settings (rlns-run --help) imports this module
+
     optima = problem.global_optima
     mask = np.zeros(len(optima), dtype=bool)
     near = np.abs(np.asarray(f) - problem.f_star) <= accuracy

@@ -22,8 +22,7 @@ from rich.markup import escape
 from rlns.conf import CONF_DIR as _CONF_PATH
 from rlns.conf import CONF_PACKAGE
 from rlns.errors import ConfigError, DataError, DataFallbackWarning
-
-EXIT_INTERRUPTED = 130  # 128 + SIGINT, as a shell reports a Ctrl-C
+from rlns.exit_codes import EXIT_INTERRUPTED
 
 
 class _Bar:

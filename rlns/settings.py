@@ -11,9 +11,9 @@ from __future__ import annotations
 import dataclasses
 from typing import Any
 
+from rlns.metrics import METHODS as METRIC_METHODS  # how optima are counted
 from rlns.params import in_range, one_of, param, positive
 
-METRIC_METHODS = ("paper", "cec2013")  # how optima are counted (rlns.metrics)
 
 
 @dataclasses.dataclass

@@ -22,7 +22,7 @@ from rlns.analysis import CRITERIA
 from rlns.catalogue import display_name
 from rlns.config import validate
 from rlns.experiment import Cell
-from rlns.run_cli import CONF_DIR
+from rlns.conf import CONF_DIR
 
 CEC = [f"cec2015_f{i}" for i in range(1, 11)]
 POSES = 30
@@ -87,7 +87,7 @@ def validated_cell(experiment: str, scale: str, overrides: tuple[str, ...]):
     """The validated config (rlns.config.validate) of the cell ``overrides`` select in
     ``experiment`` at ``scale``: composed as ``rlns-run -m +experiment=<experiment> <scale
     overrides>`` composes that job, once per process (the runs, tables and figures share it)."""
-    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = compose("config", overrides=[f"+experiment={experiment}", *scale_overrides(scale, experiment), *overrides])
     return validate(cfg)
 

@@ -24,7 +24,7 @@ from hydra import compose, initialize_config_dir
 from rlns import catalogue
 from rlns.config import validate
 from rlns.optimize import minimize
-from rlns.run_cli import CONF_DIR
+from rlns.conf import CONF_DIR
 from rlns.warmup import warm_up
 from runners.benchmarks.algorithms import Timed
 
@@ -67,7 +67,7 @@ def main(argv: list[str] | None = None) -> None:
     args = ap.parse_args(argv)
     profiler = cProfile.Profile() if args.cprofile else None
     print(f"{'algorithm':>16} {'F':>3} {'setup s':>8} {'run s':>8} {'evaluate':>9} {'algorithm':>10}")
-    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         for algorithm in args.algorithms.split(","):
             for function in map(int, args.functions.split(",")):
                 r = profile_entry(algorithm, function, args.seeds, profiler)

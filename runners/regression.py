@@ -41,7 +41,7 @@ from rlns.config import validate
 from rlns.optimize import minimize
 from rlns.platform_info import platform_columns
 from rlns.analyze_cli import write_atomic
-from rlns.run_cli import CONF_DIR
+from rlns.conf import CONF_DIR
 
 ROOT = Path(__file__).resolve().parents[1]
 BASELINE = ROOT / "results" / "baselines" / "regression.json"
@@ -55,7 +55,7 @@ POPULATION, ITERATIONS = 200, 100
 
 
 def _cell_config(algorithm: str, problem: list[str]) -> dict:
-    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = compose("config", overrides=[f"algorithm={algorithm}", *problem])
     v = validate(cfg)
     method = "cec2013" if v.problem.name.startswith("cec2013") else "paper"

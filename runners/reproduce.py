@@ -37,7 +37,7 @@ from rlns.errors import ConfigError
 from rlns.experiment import provenance
 from rlns.platform_info import exec_portable, portable_requested
 from rlns.platform_report import COLUMNS as PLATFORM_COLUMNS
-from rlns.run_cli import EXIT_INTERRUPTED
+from rlns.exit_codes import EXIT_INTERRUPTED
 from rlns.platform_report import describe_platforms, platform_mixes
 from rlns.analyze_cli import write_atomic
 from runners.figures import make_figures

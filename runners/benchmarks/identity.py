@@ -58,10 +58,10 @@ def budget(name: str, fn: int, evaluations: int | None) -> tuple:
         return algorithm, make(fn), {"population": 1, "max_evaluations": evaluations}
     from hydra import initialize_config_dir
 
-    from rlns.run_cli import CONF_DIR
+    from rlns.conf import CONF_DIR
     from runners.profile_league import league_entry
 
-    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         return league_entry(name, fn)
 
 

@@ -19,16 +19,13 @@ continuum: ``continuum`` is then True and the counts are only "distinct samples"
 from __future__ import annotations
 
 import dataclasses
-from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
 
 from rlns.niches import seed_merge
+from rlns.problems.base import Problem  # an IKProblem (rlns.problems.ik.problem, which imports this module)
 from rlns.problems.ik.pose import rotation_angle
-
-if TYPE_CHECKING:
-    from rlns.problems.ik.problem import IKProblem
 
 POSE_DIM = 6
 
@@ -53,7 +50,7 @@ def wrap_angles(q: np.ndarray) -> np.ndarray:
     return np.pi - np.mod(np.pi - q, 2.0 * np.pi)
 
 
-def pose_errors(problem: IKProblem, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def pose_errors(problem: Problem, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(position error (n,) in m, rotation angle error (n,) in rad) of the rows of X."""
     Q, E = problem.robot.chain.forward(X)
     return np.linalg.norm(E - problem.target.translation, axis=1), rotation_angle(problem.target.rotation, Q)
@@ -65,7 +62,7 @@ def merge(X: np.ndarray, score: np.ndarray, radius: float) -> np.ndarray:
     return seed_merge(X, score, radius, difference=wrap_angles)
 
 
-def _select(problem: IKProblem, X: np.ndarray, position_tol: float, orientation_tol: float, radius: float) -> Solutions:
+def _select(problem: Problem, X: np.ndarray, position_tol: float, orientation_tol: float, radius: float) -> Solutions:
     pos, rot = pose_errors(problem, X)
     ok = (pos <= position_tol) & (rot <= orientation_tol)
     X, pos, rot = X[ok], pos[ok], rot[ok]
@@ -73,13 +70,13 @@ def _select(problem: IKProblem, X: np.ndarray, position_tol: float, orientation_
     return Solutions(X[keep], pos[keep], rot[keep])
 
 
-def raw_solutions(problem: IKProblem, X: np.ndarray) -> Solutions:
+def raw_solutions(problem: Problem, X: np.ndarray) -> Solutions:
     """Distinct members of X within the raw tolerances, as they are."""
     p = problem.params
     return _select(problem, X, p.position_tol, p.orientation_tol, p.merge_radius)
 
 
-def polish(problem: IKProblem, q0: np.ndarray) -> np.ndarray:
+def polish(problem: Problem, q0: np.ndarray) -> np.ndarray:
     """Levenberg-Marquardt on ``log6(target^-1 M(q))`` from ``q0`` with damping
     ``lambda = ||e||^2 + 1e-12`` (Yamashita-Fukushima; the floor keeps the normal
     matrix invertible for a redundant arm), Jacobian ``Jlog6 * J_frame(LOCAL)``."""
@@ -98,14 +95,14 @@ def polish(problem: IKProblem, q0: np.ndarray) -> np.ndarray:
     return q
 
 
-def to_box(problem: IKProblem, q: np.ndarray) -> np.ndarray:
+def to_box(problem: Problem, q: np.ndarray) -> np.ndarray:
     """Joint vectors shifted by multiples of 2 pi into the joint box where possible."""
     lower = problem.lower
     q = lower + np.mod(q - lower, 2.0 * np.pi)
     return np.where(q > problem.upper, q - 2.0 * np.pi, q)
 
 
-def refined_solutions(problem: IKProblem, X: np.ndarray) -> Solutions:
+def refined_solutions(problem: Problem, X: np.ndarray) -> Solutions:
     """Candidates within the candidate tolerances, polished, checked below refine_tol, deduplicated."""
     p = problem.params
     # every candidate is polished (near-duplicates dropped first): merging them with
@@ -116,7 +113,7 @@ def refined_solutions(problem: IKProblem, X: np.ndarray) -> Solutions:
     return _select(problem, polished[inside], p.refine_tol, p.refine_tol, p.refined_merge_radius)
 
 
-def ik_solutions(problem: IKProblem, X: np.ndarray) -> dict:
+def ik_solutions(problem: Problem, X: np.ndarray) -> dict:
     """Everything a runner stores for one run: counts, solutions and pose errors, target."""
     raw, refined = raw_solutions(problem, X), refined_solutions(problem, X)
     return {
