@@ -1,7 +1,7 @@
 """rlns: multimodal (niching) optimisation around the RLNS operator of Hong, Shen and Pan.
 
 ``rlns.find_optima(fun, bounds)`` finds every distinct minimum of your own function
-(:mod:`rlns.find`); ``rlns-run`` runs experiments; ``rlns.load_results`` reads them (README).
+(:mod:`rlns.find.optima`); ``rlns-run`` runs experiments; ``rlns.load_results`` reads them (README).
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ _LAZY = ("find_optima", "OptimaResult")
 def __getattr__(name: str):
     # lazy: ``import rlns`` stays light (no numpy/scipy) for the command-line tools
     if name in _LAZY:
-        from rlns import find
+        from rlns.find import optima as find
 
         return getattr(find, name)
     raise AttributeError(f"module 'rlns' has no attribute {name!r}")

@@ -26,14 +26,14 @@ from rlns.settings import Budget, Metrics, Runner, RunConfig  # the schema, impo
 
 # budget.population=null: one population rule for every function of a suite (docs/cec2013.md),
 # unless the algorithm's settings source gives its own (Algorithm.own_population,
-# docs/league_settings.md); a problem may have its own (a user function: rlns.find's, evaluations // 200).
+# docs/league_settings.md); a problem may have its own (a user function: rlns.find.optima's, evaluations // 200).
 EVALUATIONS_PER_INDIVIDUAL = 400
 
 
 def _own_budget(problem) -> tuple[int | None, int]:
     """A problem's own evaluation budget and population rule (evaluations per individual):
     a suite's MaxFEs and the suite rule; a user function (problem=function) find_optima's,
-    10 000 evaluations per coordinate and evaluations // 200 (rlns.find)."""
+    10 000 evaluations per coordinate and evaluations // 200 (rlns.find.optima)."""
     from rlns.problems.function import FunctionProblem
 
     if problem.max_evaluations is None and isinstance(problem, FunctionProblem):

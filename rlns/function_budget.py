@@ -1,4 +1,4 @@
-"""The default budget of a user's function: ``find_optima``'s (rlns.find) and ``rlns-run
+"""The default budget of a user's function: ``find_optima``'s (rlns.find.optima) and ``rlns-run
 problem=function``'s without a ``budget.*`` (rlns.config)."""
 
 EVALUATIONS_PER_DIM = 10_000  # default max_evaluations = this x dimension

@@ -31,7 +31,7 @@ usage:
   rlns-run problem=function problem.target=package.module:attribute \\
            problem.bounds=[[-5,5],[-5,5]]   (your own; or path/to/file.py:name)
            without budget.*: find_optima's budget, 10 000 evaluations per
-           coordinate, population evaluations // 200 (rlns.find)
+           coordinate, population evaluations // 200 (rlns.find.optima)
   rlns-run --help algorithm=cde     (only that algorithm's parameters)
   rlns-run --hydra-help             (Hydra's own options)
 """

@@ -168,7 +168,7 @@ def test_help_is_made_once_then_read_from_the_cache_without_numpy(tmp_path):
 
 
 def test_a_user_function_gets_find_optimas_budget_unless_a_budget_is_given(tmp_path):
-    from rlns.find import EVALUATIONS_PER_DIM, POPULATION_RULE
+    from rlns.find.optima import EVALUATIONS_PER_DIM, POPULATION_RULE
     from rlns.run_cli import user_function_budget
 
     target = tmp_path / "himmelblau.py"

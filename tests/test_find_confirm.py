@@ -1,4 +1,4 @@
-"""Confirmation by independent replicates (rlns/find_replicates.py; issue 38 section 1):
+"""Confirmation by independent replicates (rlns/find/replicates.py; issue 38 section 1):
 success only when independent searches agree on the best value and on every minimum
 reported. Each rule is tested on scripted answers, so that a one-token change of it fails
 a test here whatever the floats' last bits."""
@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from rlns import find_optima
-from rlns.find_replicates import (
+from rlns.find.replicates import (
     AGREE, SETTLE_AFTER, SHARES, best_confirmed, reached, replicate_seed, schedule, set_confirmed, value_reached,
 )
 from scripted_search import FixedAnswer

@@ -1,4 +1,4 @@
-"""The random probes of rlns.find_optima (rlns/find_probe.py): after polishing, descents
+"""The random probes of rlns.find_optima (rlns/find/probe.py): after polishing, descents
 from uniform points check the answer; a minimum only they reach is reported and the run
 is not saturated, so it does not claim success (issue 21's last miss: two wells 10-D,
 seed 6, whose search held one of its two minima from 10 % of the search to its end)."""
@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from rlns import find_optima
-from rlns.find_probe import PROBES, probe, probe_rng
+from rlns.find.probe import PROBES, probe, probe_rng
 from rlns.objective import Objective
 from rlns.problems.function import FunctionProblem
 from scripted_search import FixedAnswer

@@ -1,10 +1,10 @@
 """The honest-success rules of rlns.find_optima (issue 21 section 2), on scripted runs.
 
-Saturation (rlns/find_record.py): the search saturated when no reported minimum first
+Saturation (rlns/find/record.py): the search saturated when no reported minimum first
 appeared in the last ``SATURATION_SHARE`` (0.4) of the evaluations it used. Here the
 algorithm's answers are scripted snapshot by snapshot, so the boundary of the rule is
 hit exactly: a minimum first held at 60 % of the search keeps it saturated, one first
-held one checkpoint later does not. Unpolished starts (rlns/find_polish.py): a start
+held one checkpoint later does not. Unpolished starts (rlns/find/polish.py): a start
 the polishing reserve cannot pay for is counted, and such a run never reports success.
 """
 
@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 
 from rlns import find_optima
-from rlns.find_polish import polish_all
-from rlns.find_record import SATURATION_SHARE, Discovery
+from rlns.find.polish import polish_all
+from rlns.find.record import SATURATION_SHARE, Discovery
 from rlns.objective import Objective
 from rlns.problems.function import FunctionProblem
 

@@ -9,7 +9,7 @@ import pytest
 from rlns import find_optima
 from rlns.algorithms.cde import CDE
 from rlns.errors import ConfigError
-from rlns.find_polish import HV_TRIALS, in_basin_of
+from rlns.find.polish import HV_TRIALS, in_basin_of
 from rlns.objective import Objective
 from rlns.problems.function import FunctionProblem
 

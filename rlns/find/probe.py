@@ -1,7 +1,7 @@
 """Random probes of :func:`rlns.find_optima`: a check of the answer that does not come
 from the search.
 
-After polishing, up to ``PROBES`` L-BFGS-B descents (:func:`rlns.find_polish.polish`)
+After polishing, up to ``PROBES`` L-BFGS-B descents (:func:`rlns.find.polish.polish`)
 start from uniform points of the box, on what the budget has left (the polishing reserve
 the starts did not use, and what the algorithm left unspent). A probe that converges to a
 minimum farther than ``radius`` from every polished answer found one the search missed:
@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from rlns.find_polish import POLISH_CALLS, polish
+from rlns.find.polish import POLISH_CALLS, polish
 from rlns.objective import Objective
 
 PROBES = 8  # at most this many descents from uniform points, while the budget lasts

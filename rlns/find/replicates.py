@@ -11,7 +11,7 @@ Schedule (:func:`schedule`): the algorithm's budget is cut into ``SHARES`` (1, 1
 eighths): two small replicates first, each later one twice the previous, so a function
 that is easy is settled after two small searches (a quarter of the budget) and a hard
 one gets ever larger searches until the budget ends. A replicate runs the algorithm (with
-its own re-runs, :mod:`rlns.find_search`) from its own seed (:func:`replicate_seed`).
+its own re-runs, :mod:`rlns.find.search`) from its own seed (:func:`replicate_seed`).
 When the budget cannot pay one population for each of the four shares, fewer replicates
 run (three: 1, 1, 2 quarters; two halves; one).
 

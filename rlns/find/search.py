@@ -7,7 +7,7 @@ minima after 4 045 of 20 000 evaluations, seed 0). So while at least ``RERUN_SHA
 the algorithm's budget (and one population) is left, the algorithm runs again with a
 new seed (``SeedSequence([seed, k])``, the first run uses ``seed`` itself) on what is
 left, and the answers are pooled (a re-run that finds nothing new is what makes the
-search *saturated*, :mod:`rlns.find_record`; stopping at the first such re-run lost that
+search *saturated*, :mod:`rlns.find.record`; stopping at the first such re-run lost that
 narrow basin again, so the budget is spent).
 The callback sees the iterations counted across runs and a stop ends every run.
 """

@@ -11,27 +11,27 @@ What it does, in order (every evaluation counted against ``max_evaluations``; th
 and their measurements: docs/find_optima.md):
 
 1. evaluates ``SPREAD_SAMPLE`` uniform points: ``spread`` (median minus least value) sets
-   the global threshold and the scale the algorithm sees (:mod:`rlns.find_record`);
+   the global threshold and the scale the algorithm sees (:mod:`rlns.find.record`);
 2. runs a niching algorithm (``algorithm``, default below) through
    :func:`rlns.optimize.minimize` on the function wrapped as a problem
    (:class:`rlns.problems.function.FunctionProblem`), divided by ``spread`` rounded to a
    power of two, with ``max_evaluations`` minus the sample and the polishing reserve
    (``POLISH_SHARE`` of it when ``polish=True``); a method that ends its own run early is
-   run again on what is left (:mod:`rlns.find_search`);
+   run again on what is left (:mod:`rlns.find.search`);
 3. takes the algorithm's answer (:meth:`~rlns.algorithms.base.Algorithm.solutions`; after
    a callback stop also its population and the best point evaluated) and keeps one
    representative per niche: the best-first seed merge of the CEC 2013 procedure
    (:func:`rlns.niches.seed_merge`) with ``radius``;
 4. ``polish=True``: refines each representative, best first, with L-BFGS-B inside the
-   bounds on central-difference gradients (:mod:`rlns.find_polish`) while the reserve
+   bounds on central-difference gradients (:mod:`rlns.find.polish`) while the reserve
    lasts; then merges again with ``radius``; then descends from up to ``PROBES`` (8)
-   uniform points on what the budget has left (:mod:`rlns.find_probe`): a minimum only a
+   uniform points on what the budget has left (:mod:`rlns.find.probe`): a minimum only a
    probe reached is reported, and the run is not saturated;
 5. reports the optima: ``keep="global"`` (default) those within ``accuracy * spread`` (or
    ``atol``) of the best value found; ``keep="all"`` every distinct local minimum found
    (with ``polish=True``, only those L-BFGS-B converged on). ``is_global`` marks which are
    which; ``saturated`` says whether minima were still appearing late in the search
-   (:class:`rlns.find_record.Discovery`), ``unpolished`` how many starts the polishing
+   (:class:`rlns.find.record.Discovery`), ``unpolished`` how many starts the polishing
    reserve could not pay for; ``success`` needs saturation, no start left unpolished, and
    the algorithm these rules were measured with for ``keep`` (``DEFAULT_ALGORITHM``:
    another one reports ``saturated`` but never ``success``, :func:`measured_for`).
@@ -57,13 +57,13 @@ import numpy as np
 from scipy.optimize import OptimizeResult
 
 from rlns.errors import ConfigError
-from rlns.find_args import algorithm_of, budget_of, check_keywords, plural, seed_of
-from rlns.find_polish import polish_all
-from rlns.find_probe import probe, probe_rng
-from rlns.find_replicates import AGREE, best_confirmed, reached, replicate_seed, schedule, set_confirmed, value_reached
-from rlns.find_record import DISCOVERY_SHARE, SATURATION_SHARE, SPREAD_SAMPLE, Discovery, ScaledProblem, value_spread
-from rlns.find_search import search
-from rlns.find_workers import check_workers, mapper, with_args
+from rlns.find.args import algorithm_of, budget_of, check_keywords, plural, seed_of
+from rlns.find.polish import polish_all
+from rlns.find.probe import probe, probe_rng
+from rlns.find.replicates import AGREE, best_confirmed, reached, replicate_seed, schedule, set_confirmed, value_reached
+from rlns.find.record import DISCOVERY_SHARE, SATURATION_SHARE, SPREAD_SAMPLE, Discovery, ScaledProblem, value_spread
+from rlns.find.search import search
+from rlns.find.workers import check_workers, mapper, with_args
 from rlns.function_budget import EVALUATIONS_PER_DIM, POPULATION_RULE
 from rlns.niches import seed_merge
 from rlns.objective import Objective
@@ -153,7 +153,7 @@ def find_optima(
     keep: ``"global"`` (optima within the threshold of the best) or ``"all"`` (every
         distinct local minimum found).
     accuracy: global means ``fun <= best + accuracy * spread``, ``spread`` the median
-        minus the least value of a uniform sample of the box (:mod:`rlns.find_record`):
+        minus the least value of a uniform sample of the box (:mod:`rlns.find.record`):
         the same minima are global when ``fun`` is shifted or scaled.
     atol: an absolute threshold instead (``fun <= best + atol``).
     population: individuals of the algorithm (default ``max(its minimum, algorithm
@@ -163,7 +163,7 @@ def find_optima(
     args: extra positional arguments, ``fun(x, *args)`` (a tuple, as in scipy).
     workers: 1 (this process), an int of processes (-1: one per core) or a map-like
         callable evaluating the points of a batch in parallel; the answer is the one
-        ``workers=1`` gives (:mod:`rlns.find_workers`).
+        ``workers=1`` gives (:mod:`rlns.find.workers`).
     x0: a start point ``(d,)`` or several ``(m, d)`` inside ``bounds``: evaluated first
         (counted) and polished with the algorithm's answers, as MultiStart's start points.
     progress: show a progress bar (rich) of the evaluations against ``max_evaluations``.
