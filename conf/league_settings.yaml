@@ -1,6 +1,6 @@
-# Settings of every rlns entry of the CEC 2013 league (rlns/league.py ALGORITHMS), and where each
+# Settings of every rlns entry of the CEC 2013 league (rlns/league/table.py ALGORITHMS), and where each
 # comes from: docs/league_settings.md gives the evidence per entry. Data, read by
-# rlns.league_settings.load() (one row per entry) for the league's "settings source" column.
+# rlns.league.settings.load() (one row per entry) for the league's "settings source" column.
 #   population: what budget.population=null resolves to under +experiment=cec2013:
 #     suite_rule  = max(algorithm.min_population(), MaxFEs // 400) (125 / 500 / 1000 by function)
 #     <integer>   = the entry's own fixed population on every function (Algorithm.own_population)

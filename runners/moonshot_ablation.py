@@ -21,7 +21,7 @@ import numpy as np
 import pandas as pd
 
 from rlns.analysis import load_runs, run_parameters
-from rlns.league_data import ROW_FOUND, published_cells
+from rlns.league.data import ROW_FOUND, published_cells
 from rlns.problems.cec2013 import FUNCTIONS
 from rlns.problems.cec2013_data import data_folder
 

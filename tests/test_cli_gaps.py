@@ -202,7 +202,7 @@ def test_the_summary_line_never_wraps_in_a_narrow_non_terminal(tmp_path):
 def test_league_help_keeps_its_whole_description():
     out = subprocess.run([sys.executable, "-m", "rlns.league", "--help"], capture_output=True, text=True, cwd=ROOT)
     assert out.returncode == 0
-    from rlns import league
+    from rlns.league import table as league
 
     first_paragraph = " ".join(league.__doc__.replace("``", "").split("\n\n")[0].split())
     assert first_paragraph.endswith("(docs/cec2013.md).") and first_paragraph in " ".join(out.stdout.split())

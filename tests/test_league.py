@@ -1,4 +1,4 @@
-"""The CEC 2013 league (rlns/league.py, league_data.py, league_stats.py, league_figure.py):
+"""The CEC 2013 league (rlns/league/table.py, league_data.py, league_stats.py, league_figure.py):
 cells and ranks on synthetic runs, the published files, the run-by-run tests against hand
 computations, a user's results folder end to end (small real runs), bad input, and the
 +experiment=cec2013 protocol: MaxFEs, the population rule, every budget used."""
@@ -16,7 +16,13 @@ import pyarrow.parquet as pq
 import pytest
 from hydra import compose, initialize_config_dir
 
-from rlns import executors, league, league_data, league_stats
+from rlns import executors
+
+from rlns.league import table as league
+
+from rlns.league import data as league_data
+
+from rlns.league import stats as league_stats
 from rlns.config import validate
 from rlns.errors import DataError
 from rlns.optimize import minimize

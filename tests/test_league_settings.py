@@ -8,8 +8,8 @@ import pytest
 from rlns.catalogue import get_algorithm, get_problem
 from rlns.config import Budget, resolve_budget
 from rlns.errors import DataError
-from rlns.league import ALGORITHMS
-from rlns.league_settings import load
+from rlns.league.table import ALGORITHMS
+from rlns.league.settings import load
 from rlns.optimize import minimize
 
 SUITE_BUDGETS = (50_000, 200_000, 400_000)  # the MaxFEs of F1-F5, F6-F7/F10-F13, F8-F9/F14-F20

@@ -27,8 +27,8 @@ import numpy as np
 import pandas as pd
 from rich.console import Console
 
-from rlns import league_data as data
-from rlns.league_data import LEVELS, LeagueInputError, cells_from_runs, published_cells
+from rlns.league import data
+from rlns.league.data import LEVELS, LeagueInputError, cells_from_runs, published_cells
 from rlns.platform_info import exec_portable, portable_requested
 from rlns.platform_report import describe_platforms, platform_mixes
 from rlns.results import write_atomic
@@ -167,8 +167,8 @@ def markdown(cells: pd.DataFrame, league: pd.DataFrame, title: str, common: tupl
 
 def _settings_lines(entries: set[str]) -> list[str]:
     """The settings of rlns's entries in the table and where each comes from
-    (conf/league_settings.yaml, rlns.league_settings; evidence: docs/league_settings.md)."""
-    from rlns.league_settings import load
+    (conf/league_settings.yaml, rlns.league.settings; evidence: docs/league_settings.md)."""
+    from rlns.league.settings import load
 
     settings = load()
     settings = settings[settings["entry"].isin(entries)]
@@ -195,7 +195,7 @@ def _ranking_lines(table: pd.DataFrame) -> list[str]:
 
 
 def _test_lines(tests: pd.DataFrame, league: pd.DataFrame) -> list[str]:
-    from rlns.league_stats import ALPHA, counts
+    from rlns.league.stats import ALPHA, counts
 
     reference = tests.attrs["reference"]
     tested = set(tests["entry"]) | {reference}
@@ -221,8 +221,8 @@ def _se(value: float) -> str:
 def build(runs: pd.DataFrame, cells: pd.DataFrame, means: pd.DataFrame, reference: str | None, title: str,
           notes: list[str], figure: bool) -> dict[str, bytes]:  # fmt: skip
     """Every output file's bytes: the tables, the tests against ``reference``, the figure."""
-    from rlns.league_figure import heatmap_png
-    from rlns.league_stats import compare
+    from rlns.league.figure import heatmap_png
+    from rlns.league.stats import compare
 
     league = ranking(cells, means)
     inputs = cells[cells["kind"] == "yours"]

@@ -14,7 +14,7 @@ import io
 import numpy as np
 import pandas as pd
 
-from rlns.league_data import LEVELS
+from rlns.league.data import LEVELS
 from rlns.problems.cec2013 import FUNCTIONS
 
 LABEL_COLOURS = {"yours": "#c0392b", "rlns": "#1f4e9c", "published": "black"}

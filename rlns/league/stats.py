@@ -20,7 +20,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from rlns.league_data import run_peak_ratio
+from rlns.league.data import run_peak_ratio
 
 ALPHA = 0.05
 STAT_COLUMNS = ["reference", "entry", "function", "runs_reference", "runs", "mean_reference", "mean",
