@@ -165,7 +165,7 @@ def adopt_searchpath(args: list[str]) -> list[str]:
     """``args`` with one ``hydra.searchpath=[...]`` covering ``$RLNS_CONFIG_PATH``: the
     ``file://`` folders of a ``hydra.searchpath`` argument go first into ``$RLNS_CONFIG_PATH``
     (so that name checks, the catalogue and the workers see them), its other entries
-    (``pkg://``) are kept. For ``rlns-run``, before :func:`rlns.cli.prepare`."""
+    (``pkg://``) are kept. For ``rlns-run``, before :func:`rlns.cli.overrides.prepare`."""
     from hydra.core.override_parser.overrides_parser import OverridesParser
 
     kept, given = [], []

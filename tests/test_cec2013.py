@@ -14,7 +14,7 @@ from rlns.config import validate
 from rlns.errors import ConfigError, DataError
 from rlns.metrics import cec2013_count
 from rlns.problems.cec2013 import FUNCTIONS, make
-from rlns.run_cli import CONF_DIR
+from rlns.cli.run import CONF_DIR
 
 POINTS = 1000
 # Relative agreement with the reference; the absolute floor only matters for values

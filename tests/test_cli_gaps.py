@@ -15,10 +15,10 @@ from hydra import compose, initialize_config_dir
 from rich.console import Console
 
 from rlns import catalogue
-from rlns.cli import prepare
+from rlns.cli.overrides import prepare
 from rlns.config import Budget, Metrics, Runner, RunConfig, validate
 from rlns.errors import ConfigError
-from rlns.run_cli import CONF_DIR, override_keys, override_types
+from rlns.cli.run import CONF_DIR, override_keys, override_types
 
 from tests.conftest import ROOT
 
@@ -93,7 +93,7 @@ def test_a_misspelt_parameter_gets_the_closest_name():
 @pytest.mark.parametrize("override, field", [("seeds=abc", "seeds"), ("budget.population=abc", "budget.population")])
 def test_rlns_run_exits_2_naming_the_field(tmp_path, override, field):
     out = subprocess.run(
-        [sys.executable, "-m", "rlns.run_cli", override, f"runner.results_dir={tmp_path}"],
+        [sys.executable, "-m", "rlns.cli.run", override, f"runner.results_dir={tmp_path}"],
         capture_output=True, text=True, cwd=ROOT,
     )
     assert out.returncode == 2 and f"{field}: expected an integer, got 'abc'" in out.stderr
@@ -101,7 +101,7 @@ def test_rlns_run_exits_2_naming_the_field(tmp_path, override, field):
 
 
 def _ik(*args: str) -> tuple[int, str, str]:
-    from rlns.ik_cli import run
+    from rlns.cli.ik import run
 
     err, real_stdout = io.StringIO(), sys.stdout
     sys.stdout = out = io.StringIO()
@@ -147,7 +147,7 @@ def _fresh(code: str, env: dict | None = None) -> subprocess.CompletedProcess:
 def test_a_refused_override_imports_neither_numpy_nor_an_algorithm(args):
     # what makes rlns-run answer at once (measured: 0.35 s of CPU, was about 3 s)
     code = (
-        "import sys\nfrom rlns import run_cli\n"
+        "import sys\nfrom rlns.cli import run as run_cli\n"
         f"sys.argv = ['rlns-run', *{args!r}]\n"
         "try:\n    run_cli.main()\nexcept SystemExit as e:\n    print('exit', e.code)\n"
         "print('numpy' in sys.modules, any(m.startswith('rlns.algorithms') for m in sys.modules))\n"
@@ -158,7 +158,7 @@ def test_a_refused_override_imports_neither_numpy_nor_an_algorithm(args):
 
 def test_help_is_made_once_then_read_from_the_cache_without_numpy(tmp_path):
     code = (
-        "import sys\nfrom rlns import run_cli\nsys.argv = ['rlns-run', '--help']\nrun_cli.main()\n"
+        "import sys\nfrom rlns.cli import run as run_cli\nsys.argv = ['rlns-run', '--help']\nrun_cli.main()\n"
         "print('numpy' in sys.modules, file=sys.stderr)\n"
     )
     first, second = _fresh(code, {"XDG_CACHE_HOME": str(tmp_path)}), _fresh(code, {"XDG_CACHE_HOME": str(tmp_path)})
@@ -169,7 +169,7 @@ def test_help_is_made_once_then_read_from_the_cache_without_numpy(tmp_path):
 
 def test_a_user_function_gets_find_optimas_budget_unless_a_budget_is_given(tmp_path):
     from rlns.find.optima import EVALUATIONS_PER_DIM, POPULATION_RULE
-    from rlns.run_cli import user_function_budget
+    from rlns.cli.run import user_function_budget
 
     target = tmp_path / "himmelblau.py"
     target.write_text("def f(x):\n    return (x[0]**2 + x[1] - 11)**2 + (x[0] + x[1]**2 - 7)**2\n")
@@ -179,7 +179,7 @@ def test_a_user_function_gets_find_optimas_budget_unless_a_budget_is_given(tmp_p
         v = validate(compose("config", overrides=prepare(user_function_budget(args), catalogue.CONF_DIR, override_keys())))
     assert v.budget.evaluations == EVALUATIONS_PER_DIM * 2 == 20_000
     assert v.budget.population == 20_000 // POPULATION_RULE and v.budget.iterations is None
-    from rlns.help import make_run_help
+    from rlns.cli.help import make_run_help
 
     assert "10 000 evaluations per\n           coordinate" in make_run_help(catalogue.CONF_DIR, [])
 
@@ -189,7 +189,7 @@ def test_the_summary_line_never_wraps_in_a_narrow_non_terminal(tmp_path):
     import re
 
     out = subprocess.run(
-        [sys.executable, "-m", "rlns.run_cli", "problem=himmelblau", "algorithm=cde", "budget.population=40",
+        [sys.executable, "-m", "rlns.cli.run", "problem=himmelblau", "algorithm=cde", "budget.population=40",
          "budget.iterations=5", "seeds=2", "runner.workers=1", "runner.progress=false", f"runner.results_dir={tmp_path}"],
         capture_output=True, text=True, cwd=ROOT, env={**os.environ, "COLUMNS": "40"},
     )  # fmt: skip
@@ -211,7 +211,7 @@ def test_league_help_keeps_its_whole_description():
 def test_the_help_cache_is_named_by_the_files_it_is_made_from(tmp_path):
     import os
 
-    from rlns.help import _cache_path
+    from rlns.cli.help import _cache_path
 
     conf = tmp_path / "conf"
     (conf / "algorithm").mkdir(parents=True)

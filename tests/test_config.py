@@ -20,7 +20,7 @@ from rlns.config import RunConfig, validate
 from rlns.errors import ConfigError
 from rlns.experiment import Cell, hashed_problem
 from rlns.optimize import minimize
-from rlns.run_cli import CONF_DIR
+from rlns.cli.run import CONF_DIR
 
 ALGORITHMS = catalogue.names("algorithm")
 PROBLEMS = catalogue.names("problem")

@@ -279,7 +279,7 @@ def run_cli(*overrides):
 
     from rich.console import Console
 
-    from rlns.ik_cli import run
+    from rlns.cli.ik import run
 
     out = io.StringIO()
     status = run(list(overrides), Console(file=out, width=200))
@@ -325,9 +325,9 @@ def test_cli_help_and_json_and_csv_outputs_hold_every_solution_in_full(capsys):
     import subprocess
     import sys
 
-    out = subprocess.run([sys.executable, "-m", "rlns.ik_cli", "--help"], capture_output=True, text=True)
+    out = subprocess.run([sys.executable, "-m", "rlns.cli.ik", "--help"], capture_output=True, text=True)
     assert out.returncode == 0 and "--output {table,json,csv}" in out.stdout and "pose_seed" in out.stdout
-    from rlns.ik_cli import main
+    from rlns.cli.ik import main
 
     pose = make(robot="ur5", pose_seed=3).target.homogeneous.tolist()
     for fmt in ("json", "csv"):
@@ -353,7 +353,7 @@ def test_solution_tables_keep_every_number_whole_in_80_columns(dof):
 
     from rich.console import Console
 
-    from rlns.ik_cli import solutions_table
+    from rlns.cli.ik import solutions_table
 
     q = [[-3.14159265, 2.5, -0.8, 0.123456, 3.0, -2.9, 1.0][:dof]] * 3
     found = {"refined": {"q": q, "position_error": [3e-10] * 3, "orientation_error": [2e-10] * 3}}

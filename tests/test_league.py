@@ -26,7 +26,7 @@ from rlns.league import stats as league_stats
 from rlns.config import validate
 from rlns.errors import DataError
 from rlns.optimize import minimize
-from rlns.run_cli import CONF_DIR, run
+from rlns.cli.run import CONF_DIR, run
 from tests.test_reproduce_runs import ROW, _rows
 
 NO_MEANS = pd.DataFrame(columns=["entry", "kind", "mean_PR", "source"])

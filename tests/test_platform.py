@@ -75,7 +75,7 @@ def test_portable_is_requested_by_option_or_environment(monkeypatch):
 def _rlns_run(tmp_path, *args, env=None):
     full = {k: v for k, v in os.environ.items() if k not in PORTABLE_ENV and k != platform_info.PORTABLE_FLAG}
     return subprocess.run(
-        [sys.executable, "-m", "rlns.run_cli", "problem=himmelblau", "algorithm=ssa_rlns", "budget.population=60",
+        [sys.executable, "-m", "rlns.cli.run", "problem=himmelblau", "algorithm=ssa_rlns", "budget.population=60",
          "budget.iterations=15", "seeds=2", "runner.workers=1", "runner.progress=false", f"runner.results_dir={tmp_path}", *args],
         capture_output=True, text=True, cwd=ROOT, env={**full, **(env or {})},
     )  # fmt: skip
@@ -106,7 +106,7 @@ def test_a_resume_on_another_platform_reuses_the_runs_and_says_so(tmp_path):
     assert "1 of these 2 runs were made on another platform" in " ".join(second.stderr.split())
     rows = _rows(tmp_path)
     assert rows["platform"].nunique() == 2
-    analyzed = subprocess.run([sys.executable, "-m", "rlns.analyze_cli", str(tmp_path / "default"), "--no-write"],
+    analyzed = subprocess.run([sys.executable, "-m", "rlns.cli.analyze", str(tmp_path / "default"), "--no-write"],
                               capture_output=True, text=True, cwd=ROOT)  # fmt: skip
     assert analyzed.returncode == 0, analyzed.stderr  # pooled, and said: not an error
     assert "pools runs of 2 platforms" in " ".join(analyzed.stderr.split())

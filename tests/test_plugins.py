@@ -14,8 +14,8 @@ import pytest
 
 from rlns import catalogue, code_identity, plugins
 from rlns.analysis import code_versions, summarize_cells
-from rlns.cli import prepare
-from rlns.run_cli import override_keys
+from rlns.cli.overrides import prepare
+from rlns.cli.run import override_keys
 from rlns.config import validate
 from rlns.errors import ConfigError
 from rlns.experiment import Cell

@@ -110,7 +110,7 @@ def test_bad_parameters_name_the_field(values, field):
 
 def test_a_run_without_an_evaluation_budget_exits_2_and_writes_nothing(tmp_path):
     out = subprocess.run(
-        [sys.executable, "-m", "rlns.run_cli", "algorithm=relay", "problem=himmelblau", "budget.iterations=10",
+        [sys.executable, "-m", "rlns.cli.run", "algorithm=relay", "problem=himmelblau", "budget.iterations=10",
          "budget.evaluations=null", "budget.population=10", "seeds=1", "runner.workers=1", f"runner.results_dir={tmp_path / 'r'}"],
         capture_output=True, text=True,
     )

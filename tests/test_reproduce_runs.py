@@ -16,7 +16,7 @@ from rlns import executors
 from rlns.analysis import CRITERIA
 from rlns.config import validate
 from rlns.experiment import Cell
-from rlns.run_cli import CONF_DIR
+from rlns.cli.run import CONF_DIR
 from runners import paper, reproduce_runs
 from runners.paper import TableSpec, cell_hash, experiment_cells, scale_overrides
 from tests.conftest import ROOT
@@ -76,7 +76,7 @@ def test_the_planner_writes_the_files_rlns_run_writes_and_resumes(tmp_path, monk
     assert (usage.cells, usage.runs, usage.reused) == (4, 8, 0)
     assert (again.cells, again.runs, again.reused) == (4, 0, 8)  # resumed: nothing run twice
     cli = subprocess.run(
-        [sys.executable, "-m", "rlns.run_cli", "-m", "+experiment=table9", "experiment_name=tiny", *tiny,
+        [sys.executable, "-m", "rlns.cli.run", "-m", "+experiment=table9", "experiment_name=tiny", *tiny,
          f"problem={','.join(problems)}", "algorithm.t_q2=0.2,0.8", "runner.workers=1", "runner.progress=false",
          f"runner.results_dir={tmp_path / 'cli' / 'results'}"],
         capture_output=True, text=True, cwd=ROOT,

@@ -245,7 +245,7 @@ def test_bad_parameters_name_the_field(cls, values, field):
 )
 def test_bad_parameters_exit_2_naming_the_field_and_write_nothing(tmp_path, override, field):
     out = subprocess.run(
-        [sys.executable, "-m", "rlns.run_cli", *override.split(), "problem=himmelblau", "budget.evaluations=500",
+        [sys.executable, "-m", "rlns.cli.run", *override.split(), "problem=himmelblau", "budget.evaluations=500",
          "budget.population=10", "seeds=1", "runner.workers=1", f"runner.results_dir={tmp_path / 'r'}"],
         capture_output=True, text=True,
     )

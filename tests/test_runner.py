@@ -13,8 +13,8 @@ import pytest
 from hydra import compose, initialize_config_dir
 
 import rlns.config  # noqa: F401  (registers run_schema, as rlns-run does before it composes)
-from rlns import analyze_cli as analyze
-from rlns.run_cli import CONF_DIR, run
+from rlns.cli import analyze
+from rlns.cli.run import CONF_DIR, run
 
 SMALL = ["algorithm=random_search", "problem=himmelblau", "budget.population=60", "budget.iterations=15", "runner.progress=false"]
 
@@ -94,7 +94,7 @@ def test_bad_values_exit_before_work(tmp_path, override, field, capsys):
 
 def test_cli_unknown_algorithm_lists_choices(tmp_path):
     out = subprocess.run(
-        [sys.executable, "-m", "rlns.run_cli", "algorithm=nope", f"runner.results_dir={tmp_path}"],
+        [sys.executable, "-m", "rlns.cli.run", "algorithm=nope", f"runner.results_dir={tmp_path}"],
         capture_output=True, text=True,
     )
     assert out.returncode != 0

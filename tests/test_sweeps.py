@@ -17,8 +17,8 @@ from hydra.core.override_parser.overrides_parser import OverridesParser
 from omegaconf import OmegaConf
 
 from rlns import catalogue
-from rlns.cli import prepare
-from rlns.run_cli import override_keys
+from rlns.cli.overrides import prepare
+from rlns.cli.run import override_keys
 
 from tests.conftest import ROOT
 
@@ -57,7 +57,7 @@ def test_an_unswept_algorithm_key_still_reaches_validation_as_set_or_add():
 def test_a_multirun_launches_one_job_per_distinct_run(tmp_path):
     out = subprocess.run(
         [
-            sys.executable, "-m", "rlns.run_cli", "-m", "+experiment=table11", "algorithm=random_search",
+            sys.executable, "-m", "rlns.cli.run", "-m", "+experiment=table11", "algorithm=random_search",
             "problem.pose_seed=range(2)", "budget.population=20", "budget.iterations=2", "runner.workers=1",
             "runner.progress=false", f"runner.results_dir={tmp_path}",
         ],

@@ -101,7 +101,7 @@ def test_rlns_data_check_tells_a_complete_suite_from_an_incomplete_one(tmp_path,
     import sys
 
     def check(path):
-        return subprocess.run([sys.executable, "-m", "rlns.data_cli", "check", str(path)], capture_output=True, text=True)
+        return subprocess.run([sys.executable, "-m", "rlns.cli.data", "check", str(path)], capture_output=True, text=True)
 
     for folder, suite, n in ((cec_data_dir, "cec2015", 10), (cec2013_data_dir, "cec2013", 20)):
         out = check(folder)
@@ -123,7 +123,7 @@ def test_every_command_answers_help_and_rlns_run_lists_groups_and_parameters_wit
     from rlns import catalogue
     from rlns.params import describe
 
-    modules = {"rlns-run": "rlns.run_cli", "rlns-ik": "rlns.ik_cli", "rlns-analyze": "rlns.analyze_cli", "rlns-data": "rlns.data_cli"}
+    modules = {"rlns-run": "rlns.cli.run", "rlns-ik": "rlns.cli.ik", "rlns-analyze": "rlns.cli.analyze", "rlns-data": "rlns.cli.data"}
     texts = {}
     for command, module in modules.items():
         out = subprocess.run([sys.executable, "-m", module, "--help"], capture_output=True, text=True)

@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pyarrow.parquet as pq
 
-RUN = [sys.executable, "-m", "rlns.run_cli"]
-ANALYZE = [sys.executable, "-m", "rlns.analyze_cli"]
+RUN = [sys.executable, "-m", "rlns.cli.run"]
+ANALYZE = [sys.executable, "-m", "rlns.cli.analyze"]
 
 
 def _args(results: Path, overrides: tuple[str, ...]) -> list[str]:

@@ -15,7 +15,7 @@ import pytest
 from tests.reliability.helpers import _args, rlns_run, run_files
 
 FAST = ["budget.population=50", "budget.iterations=2", "seeds=1", "runner.workers=1"]
-IK = [sys.executable, "-m", "rlns.ik_cli"]
+IK = [sys.executable, "-m", "rlns.cli.ik"]
 
 
 def assert_bad_input(out: subprocess.CompletedProcess, results, *words: str) -> str:
@@ -78,7 +78,7 @@ def run_without(modules: list[str], results, *overrides: str) -> subprocess.Comp
     code = (
         f"import sys\nfor name in {modules!r}:\n    sys.modules[name] = None\n"
         f"sys.argv = ['rlns-run', *{_args(results, overrides)[3:]!r}]\n"
-        "from rlns.run_cli import main\nmain()\n"
+        "from rlns.cli.run import main\nmain()\n"
     )
     return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=results.parent)
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pyarrow.parquet as pq
 
-from rlns import analyze_cli as analyze
+from rlns.cli import analyze
 from rlns.analysis import load_runs
 from tests.reliability.helpers import rlns_run, run_files
 

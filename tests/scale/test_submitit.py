@@ -28,7 +28,7 @@ def test_slurm_preset_composes(tmp_path):
     # the shipped preset resolves against the submitit_slurm schema (no cluster needed)
     from hydra import compose, initialize_config_dir
 
-    from rlns.run_cli import CONF_DIR
+    from rlns.cli.run import CONF_DIR
 
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
         cfg = compose("config", overrides=["hydra/launcher=slurm", "runner.workers=2"], return_hydra_config=True)

@@ -32,7 +32,7 @@ SHORTHANDS = {
     "end_frame": "problem.robot.end_frame",
 }
 EXIT_UNREACHABLE, EXIT_BAD_INPUT = 1, 2
-# the keys rlns-ik takes (rlns.cli.prepare): the shorthands and those of conf/ik.yaml;
+# the keys rlns-ik takes (rlns.cli.overrides.prepare): the shorthands and those of conf/ik.yaml;
 # algorithm.* and problem.* are checked when built
 IK_KEYS = {**dict.fromkeys(SHORTHANDS), "population": None, "iterations": None, "seed": None, "algorithm": "*", "problem": "*"}
 ERROR_KINDS = {EXIT_UNREACHABLE: "unreachable", EXIT_BAD_INPUT: "bad_input"}
@@ -53,7 +53,7 @@ def compose(overrides: list[str]) -> dict:
     from omegaconf import OmegaConf
 
     from rlns import catalogue
-    from rlns.cli import prepare
+    from rlns.cli.overrides import prepare
 
     catalogue.register()  # the params/ nodes conf/ik.yaml merges under its selections
     with initialize_config_dir(config_dir=str(catalogue.CONF_DIR), version_base="1.3"):

@@ -116,11 +116,11 @@ def _app() -> None:
 
 
 def override_keys() -> dict:
-    """The keys ``rlns-run`` accepts (rlns.cli.prepare): the schema's sections and values;
+    """The keys ``rlns-run`` accepts (rlns.cli.overrides.prepare): the schema's sections and values;
     ``algorithm`` and ``problem`` are checked against the chosen option at validation."""
     import dataclasses
 
-    from rlns.cli import OPEN
+    from rlns.cli.overrides import OPEN
     from rlns.settings import RunConfig
 
     keys = {}
@@ -136,7 +136,7 @@ def override_keys() -> dict:
 
 def override_types() -> dict:
     """The typed (number, bool) settings of the schema, ``budget.population`` -> ``int | None``,
-    checked by rlns.cli.prepare before Hydra composes them."""
+    checked by rlns.cli.overrides.prepare before Hydra composes them."""
     import dataclasses
     import typing
 
@@ -168,15 +168,15 @@ def user_function_budget(args: list[str]) -> list[str]:
 
 def main() -> None:
     if {"--help", "-h"} & set(sys.argv[1:]):
-        from rlns.help import run_help
+        from rlns.cli.help import run_help
 
         print(run_help(_CONF_PATH, sys.argv[1:]), end="")
         return
-    from rlns.cli import prepare
+    from rlns.cli.overrides import prepare
     from rlns.platform_info import exec_portable, portable_requested
 
     if portable_requested(sys.argv[1:]):
-        exec_portable(["-m", "rlns.run_cli", *sys.argv[1:]])  # returns when the pins are set
+        exec_portable(["-m", "rlns.cli.run", *sys.argv[1:]])  # returns when the pins are set
     try:
         from rlns import catalogue, plugins
 
