@@ -26,10 +26,10 @@ from typing import Protocol
 import numpy as np
 
 from rlns.errors import ConfigError
+from rlns.metric_methods import METHODS as METHODS  # the names, light (rlns.settings reads them)
 from rlns.niches import seed_merge
 
 DEFAULT_ACCURACY = 0.1
-METHODS = ("paper", "cec2013")  # how optima are counted (the module docstring; metrics.method)
 
 
 class Problem(Protocol):

@@ -11,7 +11,7 @@ from __future__ import annotations
 import dataclasses
 from typing import Any
 
-from rlns.metrics import METHODS as METRIC_METHODS  # how optima are counted
+from rlns.metric_methods import METHODS as METRIC_METHODS  # how optima are counted (rlns.metrics)
 from rlns.params import in_range, one_of, param, positive
 
 
