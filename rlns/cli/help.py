@@ -65,7 +65,7 @@ def _cache_path(conf_dir: Path, overrides: list[str]) -> Path:
     """Where the help for ``overrides`` is kept, named by the files it is made from."""
     from rlns import plugins  # light: no algorithm is imported
 
-    package = Path(__file__).resolve().parent
+    package = Path(__file__).resolve().parents[1]  # rlns/ (this module is rlns/cli/help.py)
     stamp = hashlib.sha256(repr(sorted(overrides)).encode())
     for group in plugins.ENTRY_POINT_GROUPS:  # installed plug-ins (their package versions) change the help too
         stamp.update(repr(sorted((n, ep.value, _version(ep)) for n, ep in plugins.entry_points(group).items())).encode())
