@@ -26,11 +26,11 @@ def load_results(path, columns: list[str] | None = None):
 
     ``columns=None`` reads every column (a problem's own, e.g. the IK counts, included).
     Files of any rlns version are read alike; an invalid file (truncated, foreign) raises
-    :class:`rlns.results.ResultFileError` naming every such file. See docs/results.md.
+    :class:`rlns.run.results.ResultFileError` naming every such file. See docs/results.md.
     """
     from pathlib import Path
 
-    from rlns.results import ResultFileError, read_results
+    from rlns.run.results import ResultFileError, read_results
 
     table, bad = read_results(Path(path), columns)
     if bad:

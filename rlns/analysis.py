@@ -10,7 +10,7 @@ criterion; columns: algorithm, its variants named by the parameters that differ)
 CEC 2013 rows also get PR and SR at each of the competition's five accuracy levels (from
 their ``cec2013_found_<level>`` counts). A cell is named by its rows' ``algorithm_label``
 (the class's ``label``, plug-ins included, recorded at run time) and states the versions of
-the algorithm's code it pools (:func:`code_versions`, :mod:`rlns.code_identity`).
+the algorithm's code it pools (:func:`code_versions`, :mod:`rlns.run.code_identity`).
 
 Rows of one cell (same problem, algorithm and cfg hash) that were produced on different
 data instances (files written before the instance was part of the cell hash) are never
@@ -25,11 +25,11 @@ from pathlib import Path
 import pandas as pd
 
 from rlns.catalogue import display_name
-from rlns.code_identity import short
+from rlns.run.code_identity import short
 from rlns.metrics import summarize
 from rlns.platform_report import COLUMNS as PLATFORM_COLUMNS
 from rlns.platform_report import cell_platforms
-from rlns.results import ResultFileError, read_results, run_dir, run_path
+from rlns.run.results import ResultFileError, read_results, run_dir, run_path
 
 SUMMARY_COLUMNS = [
     "experiment", "problem", "algorithm", "cfg_hash", "seed", "n_global", "found",
@@ -178,7 +178,7 @@ def _row_label(g: pd.DataFrame, algorithm: str) -> str:
 
 def code_versions(runs: pd.DataFrame) -> list[str]:
     """One line per cell pooling rows of several versions of the algorithm's code, or of
-    the problem's (rlns's own: their digest is not part of the cell, rlns.code_identity),
+    the problem's (rlns's own: their digest is not part of the cell, rlns.run.code_identity),
     naming each version's seeds."""
     lines = []
     for column, what in (("algorithm_code", ""), ("problem_code", "problem ")):

@@ -1,4 +1,4 @@
-"""Which platforms (rlns.platform_info) the rows of a table or a cell come from.
+"""Which platforms (rlns.run.platform) the rows of a table or a cell come from.
 
 Rows of one cell made on two platforms are pooled (a resume on another machine reuses the
 finished runs: they are statistically the same experiment), but never presented as one

@@ -22,7 +22,7 @@ from rlns.config import Budget, resolve_budget
 from rlns.metrics import cec2013_count
 from rlns.optimize import minimize
 from rlns.problems.cec2013 import ACCURACY_LEVELS, make
-from rlns.warmup import warm_up
+from rlns.run.warmup import warm_up
 
 FIRST, SECOND = "hillvallea", "rs_cmsa_esii"
 

@@ -7,7 +7,7 @@ and by the figures (:mod:`runners.figures`); neither imports the other for it.
   ``quick`` (a few minutes), as overrides of ``conf/experiment/*.yaml``;
 - ``TABLES``: Tables 5-9, each a list of columns, a column being the overrides that select
   its cell in its experiment; ``IK_COLUMNS``: Table 11's;
-- :func:`cell_hash`: the hash of the cell a column selects (rlns.experiment.Cell.hash), by
+- :func:`cell_hash`: the hash of the cell a column selects (rlns.run.experiment.Cell.hash), by
   which its rows are found in the results.
 """
 
@@ -21,7 +21,7 @@ from hydra import compose, initialize_config_dir
 from rlns.analysis import CRITERIA
 from rlns.catalogue import display_name
 from rlns.config import validate
-from rlns.experiment import Cell
+from rlns.run.experiment import Cell
 from rlns.conf import CONF_DIR
 
 CEC = [f"cec2015_f{i}" for i in range(1, 11)]

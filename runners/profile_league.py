@@ -25,7 +25,7 @@ from rlns import catalogue
 from rlns.config import validate
 from rlns.optimize import minimize
 from rlns.conf import CONF_DIR
-from rlns.warmup import warm_up
+from rlns.run.warmup import warm_up
 from runners.benchmarks.algorithms import Timed
 
 

@@ -39,7 +39,7 @@ from hydra import compose, initialize_config_dir
 from rlns import catalogue, metrics
 from rlns.config import validate
 from rlns.optimize import minimize
-from rlns.platform_info import platform_columns
+from rlns.run.platform import platform_columns
 from rlns.cli.analyze import write_atomic
 from rlns.conf import CONF_DIR
 

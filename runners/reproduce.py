@@ -32,12 +32,12 @@ from rich.console import Console
 from rich.markup import escape
 
 from rlns.analysis import cell_criteria, instance_conflicts, instance_identity, instance_label, load_runs
-from rlns.campaign import Usage
+from rlns.run.campaign import Usage
 from rlns.errors import ConfigError
-from rlns.experiment import provenance
-from rlns.platform_info import exec_portable, portable_requested
+from rlns.run.experiment import provenance
+from rlns.run.platform import exec_portable, portable_requested
 from rlns.platform_report import COLUMNS as PLATFORM_COLUMNS
-from rlns.exit_codes import EXIT_INTERRUPTED
+from rlns.run.exit_codes import EXIT_INTERRUPTED
 from rlns.platform_report import describe_platforms, platform_mixes
 from rlns.cli.analyze import write_atomic
 from runners.figures import make_figures

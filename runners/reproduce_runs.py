@@ -1,6 +1,6 @@
 """The runs behind the paper's tables, planned and carried out in this process (used by
 :mod:`runners.reproduce`) instead of one ``rlns-run -m`` per experiment: an
-:mod:`rlns.campaign` per experiment.
+:mod:`rlns.run.campaign` per experiment.
 
 Same runs, less around them (issue 24: ``make reproduce-tables SCALE=quick`` spent about
 as much CPU composing configs and waiting between cells as running them):
@@ -12,9 +12,9 @@ as much CPU composing configs and waiting between cells as running them):
 - cells shared by several tables (the RL column of Tables 7-8 and T_q2 = 0.8 of Table 9 are
   cells of Tables 5-6) have one folder: the later experiment finds their runs done;
 - every pending run of an experiment goes to one process pool, submitted as soon as its
-  cell is planned (:func:`rlns.campaign.run_cells`; the pool kept for the next experiment).
+  cell is planned (:func:`rlns.run.campaign.run_cells`; the pool kept for the next experiment).
 
-Each run is :func:`rlns.experiment.execute_run` on the :class:`rlns.experiment.Cell` that
+Each run is :func:`rlns.run.experiment.execute_run` on the :class:`rlns.run.experiment.Cell` that
 ``rlns-run`` would build, under the same cell lock and resume rule, so the files are the ones
 ``rlns-run`` writes, seed for seed (tests/test_reproduce_runs.py compares them).
 """
@@ -25,7 +25,7 @@ from pathlib import Path
 
 from rich.console import Console
 
-from rlns.campaign import Usage, run_cells
+from rlns.run.campaign import Usage, run_cells
 from runners.paper import experiment_cells, validated_cell
 
 def run_experiment(experiment: str, scale: str, workers: int, console: Console, base: Path) -> Usage:

@@ -85,7 +85,7 @@ def test_minimize_needs_a_termination():
 def test_config_budget_rules():
     """budget.population=null gives the suite rule evaluations // 400 (at least the
     algorithm's minimum); the cell hash keeps its old form when no budget is set."""
-    from rlns.experiment import Cell
+    from rlns.run.experiment import Cell
 
     def v(*overrides):
         with initialize_config_dir(config_dir=str(catalogue.CONF_DIR), version_base="1.3"):

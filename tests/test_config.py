@@ -18,7 +18,7 @@ from omegaconf import OmegaConf
 from rlns import catalogue
 from rlns.config import RunConfig, validate
 from rlns.errors import ConfigError
-from rlns.experiment import Cell, hashed_problem
+from rlns.run.experiment import Cell, hashed_problem
 from rlns.optimize import minimize
 from rlns.cli.run import CONF_DIR
 

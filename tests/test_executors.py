@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import os
 
-from rlns import executors
+from rlns.run import executors
 
 
 def _pid(cell, seed, path):

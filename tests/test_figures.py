@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from rlns.results import run_dir, run_path, write_run
+from rlns.run.results import run_dir, run_path, write_run
 from runners import figures
 
 HASH = "0123456789"

@@ -16,7 +16,7 @@ import pyarrow.parquet as pq
 import pytest
 from hydra import compose, initialize_config_dir
 
-from rlns import executors
+from rlns.run import executors
 
 from rlns.league import table as league
 
@@ -383,7 +383,7 @@ def test_the_league_scale_writes_the_files_rlns_run_writes_in_one_pool_and_resum
 def test_a_portable_league_restarts_with_the_pins_and_never_runs_without_them(cec2013_data_dir, tmp_path, monkeypatch, capsys):
     # RLNS_PORTABLE=1: the league restarts itself with the pins, as rlns-run does (the exec
     # recorded here); a process without them (the restart faked) stops before any run
-    from rlns.platform_info import PORTABLE_ENV, PORTABLE_FLAG
+    from rlns.run.platform import PORTABLE_ENV, PORTABLE_FLAG
 
     restarts = []
     monkeypatch.setattr(league, "exec_portable", restarts.append)

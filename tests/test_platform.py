@@ -12,8 +12,8 @@ import pandas as pd
 import pyarrow.parquet as pq
 import pytest
 
-from rlns import platform_info
-from rlns.platform_info import COLUMNS, PLATFORM_KEYS, PORTABLE_ENV, platform_columns
+from rlns.run import platform as platform_info
+from rlns.run.platform import COLUMNS, PLATFORM_KEYS, PORTABLE_ENV, platform_columns
 from rlns.platform_report import describe_platforms, platform_mixes
 
 from tests.conftest import ROOT
@@ -22,7 +22,7 @@ from tests.conftest import ROOT
 def _columns_in(env: dict) -> dict:
     """platform_columns() of a fresh process started with ``env`` (none of the pins inherited)."""
     full = {k: v for k, v in os.environ.items() if k not in PORTABLE_ENV and k != platform_info.PORTABLE_FLAG}
-    code = "import json; from rlns.platform_info import platform_columns; print(json.dumps(platform_columns()))"
+    code = "import json; from rlns.run.platform import platform_columns; print(json.dumps(platform_columns()))"
     out = subprocess.run([sys.executable, "-c", code], env={**full, **env}, capture_output=True, text=True, check=True, cwd=ROOT)
     return json.loads(out.stdout)
 

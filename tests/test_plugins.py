@@ -1,5 +1,5 @@
 """Plug-ins by name and the code in a cell's identity, in-process (the installed routes:
-tests/test_plugins_install.py): rlns.plugins, rlns.catalogue, rlns.code_identity."""
+tests/test_plugins_install.py): rlns.plugins, rlns.catalogue, rlns.run.code_identity."""
 
 from __future__ import annotations
 
@@ -12,13 +12,15 @@ import textwrap
 import pandas as pd
 import pytest
 
-from rlns import catalogue, code_identity, plugins
+from rlns import catalogue, plugins
+
+from rlns.run import code_identity
 from rlns.analysis import code_versions, summarize_cells
 from rlns.cli.overrides import prepare
 from rlns.cli.run import override_keys
 from rlns.config import validate
 from rlns.errors import ConfigError
-from rlns.experiment import Cell
+from rlns.run.experiment import Cell
 
 WALK = textwrap.dedent(
     """
@@ -187,7 +189,7 @@ def test_the_code_of_a_class_in_a_script_is_the_scripts_file(tmp_path):
 
     script = tmp_path / "script.py"
     body = "from rlns.algorithms.random_search import RandomSearch\nclass Mine(RandomSearch):\n    name = 'mine'\n"
-    show = "from rlns.code_identity import algorithm_code\nprint(algorithm_code(Mine)['digest'])\n"
+    show = "from rlns.run.code_identity import algorithm_code\nprint(algorithm_code(Mine)['digest'])\n"
 
     def digest(text: str) -> str:
         script.write_text(text + show)

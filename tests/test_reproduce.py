@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from rlns import campaign
+from rlns.run import campaign
 from runners import reproduce
 
 from runners.paper import IK_COLUMNS, TABLES, cell_hash
@@ -91,7 +91,7 @@ def test_an_interrupted_reproduction_says_how_to_resume(monkeypatch, capsys):
 def test_a_portable_reproduction_restarts_with_the_pins_and_never_runs_without_them(monkeypatch, capsys):
     # RLNS_PORTABLE=1: restarted with the pins (the exec recorded here); a process without
     # them (the restart faked) stops with one error before any run (in-process: --workers 1)
-    from rlns.platform_info import PORTABLE_ENV, PORTABLE_FLAG
+    from rlns.run.platform import PORTABLE_ENV, PORTABLE_FLAG
 
     restarts = []
     monkeypatch.setattr(reproduce, "exec_portable", restarts.append)

@@ -12,10 +12,10 @@ import pytest
 from hydra import compose, initialize_config_dir
 from rich.console import Console
 
-from rlns import executors
+from rlns.run import executors
 from rlns.analysis import CRITERIA
 from rlns.config import validate
-from rlns.experiment import Cell
+from rlns.run.experiment import Cell
 from rlns.cli.run import CONF_DIR
 from runners import paper, reproduce_runs
 from runners.paper import TableSpec, cell_hash, experiment_cells, scale_overrides

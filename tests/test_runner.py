@@ -103,9 +103,10 @@ def test_cli_unknown_algorithm_lists_choices(tmp_path):
 
 
 def test_rows_written_before_a_column_was_added_stay_readable_resumable_and_countable(tmp_path, monkeypatch):
-    from rlns import experiment, results
-    from rlns.experiment import load_cell_rows
-    from rlns.results import compact_problem, read_results
+    from rlns.run import experiment
+    from rlns.run import results
+    from rlns.run.experiment import load_cell_rows
+    from rlns.run.results import compact_problem, read_results
 
     run(compose_cfg(tmp_path, "seeds=2", "runner.workers=1"))  # two rows of today's schema
     old = {f: f.stat().st_mtime_ns for f in run_files(tmp_path)}

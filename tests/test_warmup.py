@@ -1,5 +1,5 @@
 """A row's runtime_s excludes compiling: rlns-run compiles HillVallEA's kernels before the
-run's clock starts (rlns/warmup.py). Each test runs in a fresh process with an empty
+run's clock starts (rlns/run/warmup.py). Each test runs in a fresh process with an empty
 numba cache (NUMBA_CACHE_DIR), and switches compiling off as the timed run starts, so a
 kernel the run would still have to compile raises instead of passing silently."""
 
@@ -16,7 +16,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 NO_COMPILE = """
-import rlns.experiment as E
+import rlns.run.experiment as E
 from rlns.algorithms import neighbour_kernels as C
 from rlns.algorithms import hillvallea_kernels as K
 

@@ -8,7 +8,7 @@ Columns are named by algorithm and, for variants, the parameters that differ
 table states the data instance of its rows. Invalid files (truncated, foreign) are listed
 by path and never counted, and a cell whose rows come from different data instances is
 reported apart per instance, naming its files: the exit status is then 1. Every table states
-the platforms of its rows (rlns.platform_info), and a cell pooling rows of several is named.
+the platforms of its rows (rlns.run.platform), and a cell pooling rows of several is named.
 A cell pooling rows of several versions of its algorithm's code (rlns's own algorithms
 across commits) is named in a note, with each version's seeds; CEC 2013 rows get PR and SR
 at all five accuracy levels.
@@ -30,7 +30,7 @@ from rich.markup import escape
 
 from rlns.analysis import CELL, code_versions, describe_instances, instance_conflicts, load_runs, paper_layout, summarize_cells
 from rlns.platform_report import describe_platforms, platform_mixes
-from rlns.results import write_atomic  # also imported from here by runners/
+from rlns.run.results import write_atomic  # also imported from here by runners/
 from rlns.tables import frame_table, to_markdown
 
 
@@ -41,8 +41,8 @@ def summary_paths(folder: Path) -> tuple[Path, Path]:
 
 
 def compact(argv: list[str]) -> int:
-    from rlns.experiment import CellLock, ExperimentLocked
-    from rlns.results import ResultFileError, compact_problem
+    from rlns.run.experiment import CellLock, ExperimentLocked
+    from rlns.run.results import ResultFileError, compact_problem
 
     parser = argparse.ArgumentParser(prog="rlns-analyze compact", description="merge per-run files, one file per problem")
     parser.add_argument("folder", type=Path, help="an experiment folder, e.g. results/default")
@@ -88,7 +88,7 @@ def main(argv: list[str] | None = None) -> int:
         err.print("[bold red]rows of different data instances in one cell:[/bold red]", escape(message), soft_wrap=True)
     for message in platform_mixes(runs, CELL):  # pooled, but said (docs/reproducibility.md)
         err.print("[bold yellow]note:[/bold yellow]", escape(message), soft_wrap=True)
-    for line in code_versions(runs):  # pooled, as the rule of rlns.code_identity says: named
+    for line in code_versions(runs):  # pooled, as the rule of rlns.run.code_identity says: named
         err.print("[bold yellow]note:[/bold yellow]", escape(line), soft_wrap=True)
     summary = summarize_cells(runs)
     table = paper_layout(summary)

@@ -2,7 +2,7 @@
 
 Every value is validated before any run starts; bad input exits with status 2 and a
 message naming the field. Runs are resumed: seeds whose result file exists are skipped,
-also when they were made on another platform (rlns.platform_info): the cell then pools
+also when they were made on another platform (rlns.run.platform): the cell then pools
 rows of several platforms, which the run's output says (docs/reproducibility.md).
 ``runner.portable=true`` (or ``RLNS_PORTABLE=1``) restarts the process with the portable
 pins set before numpy is imported.
@@ -22,7 +22,7 @@ from rich.markup import escape
 from rlns.conf import CONF_DIR as _CONF_PATH
 from rlns.conf import CONF_PACKAGE
 from rlns.errors import ConfigError, DataError, DataFallbackWarning
-from rlns.exit_codes import EXIT_INTERRUPTED
+from rlns.run.exit_codes import EXIT_INTERRUPTED
 
 
 class _Bar:
@@ -44,9 +44,9 @@ def run(cfg) -> None:
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
     from rlns.config import validate
-    from rlns.experiment import Cell, ExperimentLocked, cell_folder, load_cell_rows, pending_seeds, provenance, run_cell
-    from rlns.platform_info import check_portable, platform_columns, portable_requested
-    from rlns.results import ResultFileError
+    from rlns.run.experiment import Cell, ExperimentLocked, cell_folder, load_cell_rows, pending_seeds, provenance, run_cell
+    from rlns.run.platform import check_portable, platform_columns, portable_requested
+    from rlns.run.results import ResultFileError
     from rlns.tables import cell_summary, cell_table
 
     console = Console(stderr=True)  # made here: a module-level console would not pickle (submitit)
@@ -173,7 +173,7 @@ def main() -> None:
         print(run_help(_CONF_PATH, sys.argv[1:]), end="")
         return
     from rlns.cli.overrides import prepare
-    from rlns.platform_info import exec_portable, portable_requested
+    from rlns.run.platform import exec_portable, portable_requested
 
     if portable_requested(sys.argv[1:]):
         exec_portable(["-m", "rlns.cli.run", *sys.argv[1:]])  # returns when the pins are set

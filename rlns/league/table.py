@@ -5,7 +5,7 @@ entrants of the competitions and rlns's own league (docs/cec2013.md).
     rlns-league --results results/mine --reference crowd_de --output league_out
     rlns-league --shipped                             # rlns's shipped league beside the published
     rlns-league --scale paper                         # run rlns's league (50 seeds, MaxFEs), then tables
-                                                      # (one campaign: every cell's runs on one pool, rlns.campaign)
+                                                      # (one campaign: every cell's runs on one pool, rlns.run.campaign)
     rlns-league --scale quick --algorithms ssa_rlns,cde [--seeds N] [--tables-only]
     rlns-league export-runs results/cec2013 --output rlns/data/league_runs.csv.gz
 
@@ -29,10 +29,10 @@ from rich.console import Console
 
 from rlns.league import data
 from rlns.league.data import LEVELS, LeagueInputError, cells_from_runs, published_cells
-from rlns.platform_info import exec_portable, portable_requested
+from rlns.run.platform import exec_portable, portable_requested
 from rlns.platform_report import describe_platforms, platform_mixes
-from rlns.results import write_atomic
-from rlns.exit_codes import EXIT_INTERRUPTED
+from rlns.run.results import write_atomic
+from rlns.run.exit_codes import EXIT_INTERRUPTED
 from rlns.problems.cec2013 import FUNCTIONS
 
 ALGORITHMS = [
@@ -71,14 +71,14 @@ def validated_cells(algorithms: list[str], extra: list[str]) -> dict[tuple[str, 
 
 
 def run_league(cells: dict[tuple[str, str], object], hashes: dict[tuple[str, str], str], workers: int, console: Console) -> dict[str, float]:
-    """Every pending run of ``cells`` (validated_cells) as one campaign (rlns.campaign: one
+    """Every pending run of ``cells`` (validated_cells) as one campaign (rlns.run.campaign: one
     pool, no wait between cells) in the working directory (its runs go to
     ``results/<experiment_name>/`` there); the CPU seconds of the runs made, by algorithm
     (only those with runs made)."""
-    from rlns.campaign import run_cells
+    from rlns.run.campaign import run_cells
     from rlns.errors import ConfigError
-    from rlns.experiment import ExperimentLocked
-    from rlns.results import ResultFileError
+    from rlns.run.experiment import ExperimentLocked
+    from rlns.run.results import ResultFileError
 
     console.rule(f"[bold]league[/bold]  {len(cells)} cells on {workers} worker{'s' if workers > 1 else ''}")
     try:
@@ -373,7 +373,7 @@ def _scale_runs(args: argparse.Namespace, console: Console) -> tuple[pd.DataFram
     """rlns's league at ``--scale``: run it (unless ``--tables-only``) from the working
     directory, then its runs of the current config (cell hashes) under results/."""
     from rlns.catalogue import algorithm_names
-    from rlns.experiment import Cell
+    from rlns.run.experiment import Cell
 
     algorithms = [a for a in args.algorithms.split(",") if a]
     known = algorithm_names()  # rlns's own and the installed plug-ins (rlns.plugins)

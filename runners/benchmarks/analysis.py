@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from rlns.analysis import load_runs, paper_layout, summarize_cells
-from rlns.results import compact_problem, run_dir, run_path, write_run
+from rlns.run.results import compact_problem, run_dir, run_path, write_run
 
 FILES = 10_000
 

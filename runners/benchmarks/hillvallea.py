@@ -41,7 +41,7 @@ from rlns.algorithms.hillvallea import HillVallEA
 from rlns.metrics import cec2013_count
 from rlns.optimize import minimize
 from rlns.problems.cec2013 import make
-from rlns.warmup import warm_up
+from rlns.run.warmup import warm_up
 from runners.benchmarks import best_cpu_seconds
 
 ACCURACY = 1e-5

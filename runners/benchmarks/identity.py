@@ -7,7 +7,7 @@ repeats the runs and lists every run whose digest differs from the recorded one 
 that a change meant to leave the arithmetic alone can be shown to leave every bit alone.
 ``--league`` runs the league's protocol instead (``+experiment=cec2013``: its population
 rule and each function's MaxFEs; ``--evaluations`` is then ignored). The compiled kernels
-are warmed first, as ``rlns-run`` does (rlns/warmup.py).
+are warmed first, as ``rlns-run`` does (rlns/run/warmup.py).
 
     python -m runners.benchmarks.identity record results/rs_cmsa_identity.json
     python -m runners.benchmarks.identity check results/rs_cmsa_identity.json
@@ -29,8 +29,8 @@ import numpy as np
 from rlns.catalogue import get_algorithm
 from rlns.optimize import minimize
 from rlns.problems.cec2013 import make
-from rlns.results import write_atomic
-from rlns.warmup import warm_up
+from rlns.run.results import write_atomic
+from rlns.run.warmup import warm_up
 
 ALGORITHMS = ("rs_cmsa_esii", "rs_cmsa")
 FUNCTIONS = (1, 6, 8, 12)

@@ -37,7 +37,7 @@ import sys
 import time
 from pathlib import Path
 
-from rlns.platform_info import PORTABLE_ENV
+from rlns.run.platform import PORTABLE_ENV
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SETTINGS = {
@@ -61,8 +61,8 @@ SPREAD = Path(ROOT) / "results" / "baselines" / "platform_spread.json"
 def write_spread(measured: dict[str, dict]) -> None:
     """Write the guard's cells as measured under each setting (``guard --write``), read by
     tests/test_regression.py: every cell's tolerance must cover its spread between them."""
-    from rlns.experiment import provenance
-    from rlns.results import write_atomic
+    from rlns.run.experiment import provenance
+    from rlns.run.results import write_atomic
 
     names = list(measured)
     cells = {c: {n: measured[n]["cells"][c]["peak_ratio"] for n in names} for c in measured[names[0]]["cells"]}
@@ -172,7 +172,7 @@ def main(argv: list[str] | None = None) -> None:
     if argv[:1] == ["--probe"]:
         kind, *rest = argv[1:]
         if kind == "guard":
-            from rlns.platform_info import platform_columns
+            from rlns.run.platform import platform_columns
             from runners import regression
 
             result = {"cells": regression.measure(), "platform": platform_columns()}

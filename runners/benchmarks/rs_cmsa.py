@@ -31,7 +31,7 @@ from rlns.catalogue import get_algorithm
 from rlns.metrics import cec2013_count
 from rlns.optimize import minimize
 from rlns.problems.cec2013 import make
-from rlns.warmup import warm_up
+from rlns.run.warmup import warm_up
 
 ALGORITHMS = ("rs_cmsa_esii", "rs_cmsa", "hillvallea")
 ACCURACY = 1e-5
@@ -43,7 +43,7 @@ def measure(function: int, runs: int, evaluations: int | None = None, algorithms
     budget = problem.max_evaluations if evaluations is None else min(evaluations, problem.max_evaluations)
     out = {}
     for name in algorithms:
-        warm_up(get_algorithm(name))  # hillvallea's compiled kernels, as rlns-run runs it (rlns/warmup.py)
+        warm_up(get_algorithm(name))  # hillvallea's compiled kernels, as rlns-run runs it (rlns/run/warmup.py)
         minimize(get_algorithm(name), problem, population=1, seed=runs, max_evaluations=2000)  # untimed warm-up (imports, JIT)
         seconds = used = found = 0
         for seed in range(runs):

@@ -1,4 +1,4 @@
-"""A Ctrl-C in the local pool leaves no pool thread behind (rlns.executors.run_tasks): the
+"""A Ctrl-C in the local pool leaves no pool thread behind (rlns.run.executors.run_tasks): the
 manager thread of ``concurrent.futures`` must have ended before the runner exits, else
 Python 3.11's exit hook races it and prints ``OSError: [Errno 9] Bad file descriptor``
 after the interrupted message (seen in CI, 1 Ctrl-C in 20 under load)."""
@@ -9,7 +9,7 @@ import threading
 
 import pytest
 
-from rlns import executors
+from rlns.run import executors
 
 
 def _interrupt(summary):

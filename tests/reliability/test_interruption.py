@@ -12,8 +12,8 @@ import time
 
 import pytest
 
-from rlns.experiment import CellLock, ExperimentLocked
-from rlns.results import check_file
+from rlns.run.experiment import CellLock, ExperimentLocked
+from rlns.run.results import check_file
 from tests.reliability.helpers import rlns_run, rows_by_seed, run_files, start_rlns_run
 
 # ~0.6 s per run on a quiet machine (10-D F6, 500 SSA iterations): 8 runs on 2 workers

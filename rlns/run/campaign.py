@@ -5,10 +5,10 @@ Same runs, less around them. ``rlns-run -m`` waits for each cell's last seed bef
 composes the next job (every job twice: once to check the sweep, once to run it), so at
 every cell both cores wait for the planner and one core for the other's last run. Here
 each cell is planned as ``rlns-run`` plans it -- its validated config made into a
-:class:`rlns.experiment.Cell`, the cell folder locked, its pending seeds read -- and every
-pending run goes to one process pool (:func:`rlns.executors.run_tasks`, the pool kept for
+:class:`rlns.run.experiment.Cell`, the cell folder locked, its pending seeds read -- and every
+pending run goes to one process pool (:func:`rlns.run.executors.run_tasks`, the pool kept for
 the next campaign) as soon as its cell is planned: the workers never wait for a cell's last
-seed or for the planner. Each run is :func:`rlns.experiment.execute_run`, so the files are
+seed or for the planner. Each run is :func:`rlns.run.experiment.execute_run`, so the files are
 the ones ``rlns-run`` writes, seed for seed (tests/test_reproduce_runs.py,
 tests/test_league.py compare them).
 """
@@ -26,11 +26,11 @@ from rich.console import Console
 from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-from rlns import executors
+from rlns.run import executors
 from rlns.errors import ConfigError, DataFallbackWarning
-from rlns.experiment import Cell, CellLock, cell_folder, execute_run, pending_seeds, provenance, remove_stale_temporaries
-from rlns.platform_info import check_portable, portable_requested
-from rlns.results import run_path
+from rlns.run.experiment import Cell, CellLock, cell_folder, execute_run, pending_seeds, provenance, remove_stale_temporaries
+from rlns.run.platform import check_portable, portable_requested
+from rlns.run.results import run_path
 
 
 @dataclasses.dataclass
@@ -52,7 +52,7 @@ class Usage:
 
 
 def timed_run(cell: Cell, seed: int, path: str) -> dict:
-    """:func:`rlns.experiment.execute_run`, with the worker's process CPU time it took and
+    """:func:`rlns.run.experiment.execute_run`, with the worker's process CPU time it took and
     the cell's hash."""
     start = time.process_time()
     out = execute_run(cell, seed, path)
@@ -66,7 +66,7 @@ def plan(configs: Iterator, base: Path, locks: contextlib.ExitStack, usage: Usag
     seeds are read, as ``rlns-run`` does. A data-fallback warning of a config's validation
     is printed once, as ``rlns-run`` prints it; a portable run (``runner.portable``,
     ``RLNS_PORTABLE=1``) needs this process started with the pins (ConfigError otherwise:
-    rlns.platform_info.check_portable)."""
+    rlns.run.platform.check_portable)."""
     commit = provenance()
     while True:
         with warnings.catch_warnings(record=True) as caught:

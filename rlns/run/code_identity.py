@@ -9,7 +9,7 @@ top-level package (a single file: that file). :func:`algorithm_code` and :func:`
 give each module's sha256 and one digest over all of them. The digest of rlns's own class
 is computed once per process (the code a process runs is what it imported; ~50 ms saved per
 run); a user's class is read again at every call, so that a run planned before an edit of
-its code is refused (rlns.experiment.execute_run).
+its code is refused (rlns.run.experiment.execute_run).
 
 The rule (:func:`cell_part`):
 

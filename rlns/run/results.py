@@ -37,7 +37,7 @@ from typing import Any
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from rlns.platform_info import COLUMNS as PLATFORM_COLUMNS
+from rlns.run.platform import COLUMNS as PLATFORM_COLUMNS
 
 SCHEMA_VERSION = "1"  # the marker of an rlns run file; columns added since do not change it
 META_KEY = b"rlns.schema"
@@ -59,10 +59,10 @@ REQUIRED_COLUMNS = _SCHEMA_1.names
 # Columns added after schema 1, (name, type) in the order added: written in every new row,
 # read as null from rows written before (docs/extending.md, "Adding a metric").
 ADDED_COLUMNS: list[tuple[str, pa.DataType]] = [
-    *((name, pa.bool_() if name == "platform_portable" else _STR) for name in PLATFORM_COLUMNS),  # rlns.platform_info
-    ("algorithm_code", _STR),  # JSON: digest and per-module sha256 of the algorithm's code (rlns.code_identity)
+    *((name, pa.bool_() if name == "platform_portable" else _STR) for name in PLATFORM_COLUMNS),  # rlns.run.platform
+    ("algorithm_code", _STR),  # JSON: digest and per-module sha256 of the algorithm's code (rlns.run.code_identity)
     ("algorithm_label", _STR),  # how tables name the algorithm (its class's label), plug-ins included
-    ("problem_code", _STR),  # JSON: digest and per-module sha256 of the problem's code (rlns.code_identity)
+    ("problem_code", _STR),  # JSON: digest and per-module sha256 of the problem's code (rlns.run.code_identity)
 ]
 # Every column of a row written now (problems may add columns of their own).
 ROW_SCHEMA = pa.schema([*_SCHEMA_1, *ADDED_COLUMNS])

@@ -2,7 +2,7 @@
 
 The runner knows nothing of algorithm internals: it rebuilds the algorithm and the
 problem from their configs inside each worker, calls :func:`rlns.optimize.minimize`,
-computes the metrics and writes one parquet row per run (:mod:`rlns.results`).
+computes the metrics and writes one parquet row per run (:mod:`rlns.run.results`).
 
 Reproducibility: a run depends only on its config and its seed (one
 ``numpy.random.Generator`` seeded with it), never on the worker that runs it, so any
@@ -26,12 +26,16 @@ from typing import Any
 
 import numpy as np
 
-from rlns import catalogue, code_identity, executors, version
+from rlns import catalogue, version
+
+from rlns.run import code_identity
+
+from rlns.run import executors
 from rlns import metrics as M
 from rlns.errors import DataFallbackWarning
 from rlns.optimize import minimize
-from rlns.platform_info import platform_columns
-from rlns.results import (
+from rlns.run.platform import platform_columns
+from rlns.run.results import (
     ResultFileError,
     check_file,
     compacted_seeds,
@@ -41,7 +45,7 @@ from rlns.results import (
     run_path,
     write_run,
 )
-from rlns.warmup import warm_up
+from rlns.run.warmup import warm_up
 
 LOCK_HOLDER_POLLS = 50  # a refused runner waits up to 50 x 20 ms for the holder's pid line
 LOCK_HOLDER_POLL_S = 0.02
@@ -68,8 +72,8 @@ class Cell:
     provenance: dict
     evaluations: int | None = None  # the evaluation budget (rlns.objective), None = none
     instance: dict | None = None  # the resolved data instance, Problem.identity()
-    code: dict | None = None  # the algorithm's source digest (rlns.code_identity)
-    problem_code: dict | None = None  # the problem's source digest (rlns.code_identity)
+    code: dict | None = None  # the algorithm's source digest (rlns.run.code_identity)
+    problem_code: dict | None = None  # the problem's source digest (rlns.run.code_identity)
 
     @classmethod
     def from_validated(cls, v, provenance: dict) -> Cell:
@@ -100,7 +104,7 @@ class Cell:
         data was configured in place of the generated fallback, never reuses rows); the
         evaluation budget only when set, so that cells without one keep their hash; the
         code of a user's algorithm or problem class (never rlns's own:
-        rlns.code_identity.cell_part)."""
+        rlns.run.code_identity.cell_part)."""
         budget = [self.population, self.iterations] + ([self.evaluations] if self.evaluations is not None else [])
         parts = {
             "algorithm": self.algorithm_cfg,
@@ -176,7 +180,7 @@ def execute_run(cell: Cell, seed: int, path: str) -> dict[str, Any]:
     def observe(state):
         return {"found": M.count_found(state.X, state.f, problem, cell.accuracy, cell.radius)} if has_optima else {}
 
-    warm_up(algorithm)  # compile before minimize's clock starts (rlns/warmup.py)
+    warm_up(algorithm)  # compile before minimize's clock starts (rlns/run/warmup.py)
     started = dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")
     res = minimize(
         algorithm,

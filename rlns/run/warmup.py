@@ -1,5 +1,5 @@
 """Compile before the clock: the numba kernels a run will call, compiled (or loaded from
-numba's cache) before :func:`rlns.experiment.execute_run` starts timing, so a row's
+numba's cache) before :func:`rlns.run.experiment.execute_run` starts timing, so a row's
 ``runtime_s`` measures the run, not the compiler (issue 21: a cold cache wrote 18.6 s
 for a 1.6 s run).
 

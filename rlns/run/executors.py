@@ -3,7 +3,7 @@
 :func:`execute` picks the executor of ``runner.backend``. Each executor takes the function
 doing one run, ``work(cell, seed, path)``, the cell, the list of ``(seed, path)`` jobs still
 to do and a callback called with each run's summary as it completes. The work is
-:func:`rlns.experiment.execute_run` (passed in by :func:`rlns.experiment.run_cell`, so this
+:func:`rlns.run.experiment.execute_run` (passed in by :func:`rlns.run.experiment.run_cell`, so this
 module imports nothing of it), which writes its own file (atomically, exclusively), so
 every executor gives the same files, seed for seed.
 
