@@ -17,7 +17,7 @@ defaults:
 
 # The run's own settings (experiment_name, seeds, seed_start, budget.*, metrics.*,
 # runner.*) take their defaults, checks and meanings from RunConfig, Budget, Metrics and
-# Runner in rlns/config.py; rlns-run --cfg job prints them composed.
+# Runner in rlns/config/validation.py; rlns-run --cfg job prints them composed.
 
 hydra:
   output_subdir: null   # rlns writes its own provenance into every result row

@@ -146,7 +146,7 @@ def build(cfg: dict) -> tuple[Any, Any]:
 def register() -> None:
     """Store ``params/<group>/<name>`` (the defaults of every entry's target) in Hydra's
     ConfigStore, and the nodes of ``custom`` and of the entry points (once per process and
-    set of config folders; importing :mod:`rlns.config` does it). A plug-in's node is
+    set of config folders; importing :mod:`rlns.config.validation` does it). A plug-in's node is
     empty, so that no plug-in is imported before it is selected: validation fills in its
     defaults (:func:`resolve`)."""
     _register(tuple(plugins.config_dirs(strict=False)), *(tuple(plugins.plugin_names(g)) for g in GROUPS))

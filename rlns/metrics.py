@@ -26,7 +26,7 @@ from typing import Protocol
 import numpy as np
 
 from rlns.errors import ConfigError
-from rlns.metric_methods import METHODS as METHODS  # the names, light (rlns.settings reads them)
+from rlns.metric_methods import METHODS as METHODS  # the names, light (rlns.config.settings reads them)
 from rlns.niches import seed_merge
 
 DEFAULT_ACCURACY = 0.1
@@ -52,7 +52,7 @@ def found_optima(
     X: np.ndarray, f: np.ndarray, problem: Problem, accuracy: float = DEFAULT_ACCURACY, radius: float | None = None
 ) -> np.ndarray:
     """Boolean mask (k,) over ``problem.global_optima``: which were found (paper method)."""
-    from scipy.spatial import cKDTree  # here: rlns.settings (rlns-run --help) imports this module
+    from scipy.spatial import cKDTree  # here: rlns.config.settings (rlns-run --help) imports this module
 
     optima = problem.global_optima
     mask = np.zeros(len(optima), dtype=bool)

@@ -18,7 +18,7 @@ import time
 import numpy as np
 
 from rlns.catalogue import get_algorithm
-from rlns.config import Budget, resolve_budget
+from rlns.config.validation import Budget, resolve_budget
 from rlns.metrics import cec2013_count
 from rlns.optimize import minimize
 from rlns.problems.cec2013 import ACCURACY_LEVELS, make

@@ -20,7 +20,7 @@ from hydra import compose, initialize_config_dir
 
 from rlns.analysis import CRITERIA
 from rlns.catalogue import display_name
-from rlns.config import validate
+from rlns.config.validation import validate
 from rlns.run.experiment import Cell
 from rlns.conf import CONF_DIR
 
@@ -84,7 +84,7 @@ def experiment_cells(experiment: str, scale: str) -> list[list[str]]:
 
 @functools.lru_cache(maxsize=None)
 def validated_cell(experiment: str, scale: str, overrides: tuple[str, ...]):
-    """The validated config (rlns.config.validate) of the cell ``overrides`` select in
+    """The validated config (rlns.config.validation.validate) of the cell ``overrides`` select in
     ``experiment`` at ``scale``: composed as ``rlns-run -m +experiment=<experiment> <scale
     overrides>`` composes that job, once per process (the runs, tables and figures share it)."""
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):

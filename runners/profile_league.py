@@ -22,7 +22,7 @@ import time
 from hydra import compose, initialize_config_dir
 
 from rlns import catalogue
-from rlns.config import validate
+from rlns.config.validation import validate
 from rlns.optimize import minimize
 from rlns.conf import CONF_DIR
 from rlns.run.warmup import warm_up

@@ -37,7 +37,7 @@ import numpy as np
 from hydra import compose, initialize_config_dir
 
 from rlns import catalogue, metrics
-from rlns.config import validate
+from rlns.config.validation import validate
 from rlns.optimize import minimize
 from rlns.run.platform import platform_columns
 from rlns.cli.analyze import write_atomic

@@ -8,7 +8,7 @@ import pytest
 from hydra import compose, initialize_config_dir
 
 from rlns import catalogue
-from rlns.config import validate
+from rlns.config.validation import validate
 from rlns.errors import ConfigError
 from rlns.objective import Objective
 from rlns.optimize import minimize

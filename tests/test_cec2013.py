@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from hydra import compose, initialize_config_dir
 
-from rlns.config import validate
+from rlns.config.validation import validate
 from rlns.errors import ConfigError, DataError
 from rlns.metrics import cec2013_count
 from rlns.problems.cec2013 import FUNCTIONS, make

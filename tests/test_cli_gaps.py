@@ -16,7 +16,7 @@ from rich.console import Console
 
 from rlns import catalogue
 from rlns.cli.overrides import prepare
-from rlns.config import Budget, Metrics, Runner, RunConfig, validate
+from rlns.config.validation import Budget, Metrics, Runner, RunConfig, validate
 from rlns.errors import ConfigError
 from rlns.cli.run import CONF_DIR, override_keys, override_types
 

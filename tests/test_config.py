@@ -16,7 +16,7 @@ from hydra import compose, initialize_config_dir
 from omegaconf import OmegaConf
 
 from rlns import catalogue
-from rlns.config import RunConfig, validate
+from rlns.config.validation import RunConfig, validate
 from rlns.errors import ConfigError
 from rlns.run.experiment import Cell, hashed_problem
 from rlns.optimize import minimize

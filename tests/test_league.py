@@ -23,7 +23,7 @@ from rlns.league import table as league
 from rlns.league import data as league_data
 
 from rlns.league import stats as league_stats
-from rlns.config import validate
+from rlns.config.validation import validate
 from rlns.errors import DataError
 from rlns.optimize import minimize
 from rlns.cli.run import CONF_DIR, run

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from rlns.catalogue import get_algorithm, get_problem
-from rlns.config import Budget, resolve_budget
+from rlns.config.validation import Budget, resolve_budget
 from rlns.errors import DataError
 from rlns.league.table import ALGORITHMS
 from rlns.league.settings import load

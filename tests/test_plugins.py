@@ -18,7 +18,7 @@ from rlns.run import code_identity
 from rlns.analysis import code_versions, summarize_cells
 from rlns.cli.overrides import prepare
 from rlns.cli.run import override_keys
-from rlns.config import validate
+from rlns.config.validation import validate
 from rlns.errors import ConfigError
 from rlns.run.experiment import Cell
 

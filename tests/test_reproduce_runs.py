@@ -14,7 +14,7 @@ from rich.console import Console
 
 from rlns.run import executors
 from rlns.analysis import CRITERIA
-from rlns.config import validate
+from rlns.config.validation import validate
 from rlns.run.experiment import Cell
 from rlns.cli.run import CONF_DIR
 from runners import paper, reproduce_runs

@@ -12,7 +12,7 @@ import pyarrow.parquet as pq
 import pytest
 from hydra import compose, initialize_config_dir
 
-import rlns.config  # noqa: F401  (registers run_schema, as rlns-run does before it composes)
+import rlns.config.validation  # noqa: F401  (registers run_schema, as rlns-run does before it composes)
 from rlns.cli import analyze
 from rlns.cli.run import CONF_DIR, run
 

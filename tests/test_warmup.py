@@ -43,7 +43,7 @@ def _fresh(code: str, tmp_path) -> subprocess.CompletedProcess:
 def test_rlns_run_compiles_the_kernels_before_the_clock_with_a_cold_cache(algorithm, tmp_path):
     code = NO_COMPILE + f"""
 from hydra import compose, initialize_config_dir
-import rlns.config  # registers run_schema, which compose needs
+import rlns.config.validation  # registers run_schema, which compose needs
 from rlns.cli.run import CONF_DIR, run
 with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
     cfg = compose("config", overrides=["algorithm={algorithm}", "problem=himmelblau", "budget.evaluations=4000",
@@ -64,7 +64,7 @@ def test_without_the_warm_up_the_same_run_fails_to_compile(tmp_path):
     code = NO_COMPILE + f"""
 E.warm_up = lambda algorithm: None
 from hydra import compose, initialize_config_dir
-import rlns.config  # registers run_schema, which compose needs
+import rlns.config.validation  # registers run_schema, which compose needs
 from rlns.cli.run import CONF_DIR, run
 with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
     cfg = compose("config", overrides=["algorithm=hillvallea", "problem=himmelblau", "budget.evaluations=4000",

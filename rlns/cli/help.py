@@ -109,9 +109,9 @@ def make_run_help(conf_dir: Path, overrides: list[str]) -> str:
     from hydra import compose, initialize_config_dir
 
     from rlns import catalogue, plugins
-    from rlns import config  # noqa: F401 (imported for its side effect: registers run_schema, which compose needs)
+    from rlns.config import validation as config  # noqa: F401 (imported for its side effect: registers run_schema, which compose needs)
     from rlns.params import describe
-    from rlns.settings import Budget, Metrics, Runner, RunConfig
+    from rlns.config.settings import Budget, Metrics, Runner, RunConfig
 
     groups = _groups(Path(conf_dir))
     chosen = [o.split("=", 1)[1] for o in overrides if o.startswith("algorithm=")]

@@ -43,7 +43,7 @@ class _Bar:
 def run(cfg) -> None:
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-    from rlns.config import validate
+    from rlns.config.validation import validate
     from rlns.run.experiment import Cell, ExperimentLocked, cell_folder, load_cell_rows, pending_seeds, provenance, run_cell
     from rlns.run.platform import check_portable, platform_columns, portable_requested
     from rlns.run.results import ResultFileError
@@ -106,11 +106,11 @@ CONF_DIR = str(_CONF_PATH)  # a folder, for Hydra's compose API (tests, reproduc
 
 
 def _app() -> None:
-    """The Hydra app (made on call: importing rlns.config registers the schema and every
+    """The Hydra app (made on call: importing rlns.config.validation registers the schema and every
     entry's defaults, which imports the algorithms)."""
     import hydra
 
-    import rlns.config  # noqa: F401  (the schema in Hydra's ConfigStore)
+    import rlns.config.validation  # noqa: F401  (the schema in Hydra's ConfigStore)
 
     hydra.main(version_base="1.3", config_path=CONF_PACKAGE, config_name="config")(run)()
 
@@ -121,7 +121,7 @@ def override_keys() -> dict:
     import dataclasses
 
     from rlns.cli.overrides import OPEN
-    from rlns.settings import RunConfig
+    from rlns.config.settings import RunConfig
 
     keys = {}
     for f in dataclasses.fields(RunConfig):
@@ -140,7 +140,7 @@ def override_types() -> dict:
     import dataclasses
     import typing
 
-    from rlns.settings import RunConfig
+    from rlns.config.settings import RunConfig
 
     def numeric(annotation) -> bool:
         return bool({int, float, bool} & {annotation, *typing.get_args(annotation)})

@@ -64,7 +64,7 @@ from rlns.find.replicates import AGREE, best_confirmed, reached, replicate_seed,
 from rlns.find.record import DISCOVERY_SHARE, SATURATION_SHARE, SPREAD_SAMPLE, Discovery, ScaledProblem, value_spread
 from rlns.find.search import search
 from rlns.find.workers import check_workers, mapper, with_args
-from rlns.function_budget import EVALUATIONS_PER_DIM, POPULATION_RULE
+from rlns.config.function_budget import EVALUATIONS_PER_DIM, POPULATION_RULE
 from rlns.niches import seed_merge
 from rlns.objective import Objective
 from rlns.problems.function import FunctionProblem

@@ -53,12 +53,12 @@ def overrides(scale: str, seeds: int | None) -> list[str]:
 
 
 def validated_cells(algorithms: list[str], extra: list[str]) -> dict[tuple[str, str], object]:
-    """(problem name, algorithm) -> the validated config (rlns.config.validate) of that cell,
+    """(problem name, algorithm) -> the validated config (rlns.config.validation.validate) of that cell,
     composed as ``rlns-run -m +experiment=cec2013 algorithm=<a> <extra>`` composes its job;
     every cell before any run starts, so that a bad one stops the league at once."""
     from hydra import compose, initialize_config_dir
 
-    from rlns.config import validate
+    from rlns.config.validation import validate
     from rlns.conf import CONF_DIR
 
     out = {}

@@ -61,7 +61,7 @@ def timed_run(cell: Cell, seed: int, path: str) -> dict:
 
 def plan(configs: Iterator, base: Path, locks: contextlib.ExitStack, usage: Usage, console: Console):
     """Yield ``(cell, seed, path)`` for every pending run of the validated configs ``configs``
-    yields (:func:`rlns.config.validate`; a relative ``runner.results_dir`` taken from
+    yields (:func:`rlns.config.validation.validate`; a relative ``runner.results_dir`` taken from
     ``base``), one cell at a time, each cell locked (held in ``locks``) before its pending
     seeds are read, as ``rlns-run`` does. A data-fallback warning of a config's validation
     is printed once, as ``rlns-run`` prints it; a portable run (``runner.portable``,

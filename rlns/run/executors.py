@@ -33,7 +33,7 @@ Work = Callable[[Any, int, str], dict[str, Any]]  # (cell, seed, path) -> summar
 
 
 def execute(work: Work, cell, jobs: list[tuple[int, str]], runner, on_done: Done) -> None:
-    """Carry out ``jobs`` on the backend ``runner.backend`` (a validated rlns.config.Runner)."""
+    """Carry out ``jobs`` on the backend ``runner.backend`` (a validated rlns.config.validation.Runner)."""
     if runner.backend == "ray":
         run_ray(work, cell, jobs, runner.address, runner.max_retries, on_done)
     else:

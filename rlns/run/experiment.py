@@ -77,7 +77,7 @@ class Cell:
 
     @classmethod
     def from_validated(cls, v, provenance: dict) -> Cell:
-        """The cell of a validated run config (:func:`rlns.config.validate`), with the
+        """The cell of a validated run config (:func:`rlns.config.validation.validate`), with the
         instance its problem resolved to (official data by digest, or a generated seed)."""
         return cls(
             experiment=v.experiment,

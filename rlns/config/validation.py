@@ -1,6 +1,6 @@
 """Structured run configuration (Hydra/OmegaConf schema) and its validation.
 
-The schema ``RunConfig`` (:mod:`rlns.settings`) is registered in Hydra's ConfigStore as ``run_schema``; its
+The schema ``RunConfig`` (:mod:`rlns.config.settings`) is registered in Hydra's ConfigStore as ``run_schema``; its
 dataclasses hold every default of the run's own settings (``conf/config.yaml`` and
 ``conf/runner/*.yaml`` hold only what differs). The groups ``algorithm`` and ``problem``
 come from ``conf/algorithm/*.yaml`` and ``conf/problem/*.yaml``, each merged over the
@@ -21,7 +21,7 @@ from omegaconf import DictConfig, OmegaConf
 from rlns import catalogue
 from rlns.errors import ConfigError
 from rlns.params import build_params
-from rlns.settings import Budget, Metrics, Runner, RunConfig  # the schema, importable alone (rlns-run's checks)
+from rlns.config.settings import Budget, Metrics, Runner, RunConfig  # the schema, importable alone (rlns-run's checks)
 
 
 # budget.population=null: one population rule for every function of a suite (docs/cec2013.md),
@@ -37,7 +37,7 @@ def _own_budget(problem) -> tuple[int | None, int]:
     from rlns.problems.function import FunctionProblem
 
     if problem.max_evaluations is None and isinstance(problem, FunctionProblem):
-        from rlns.function_budget import EVALUATIONS_PER_DIM, POPULATION_RULE
+        from rlns.config.function_budget import EVALUATIONS_PER_DIM, POPULATION_RULE
 
         return EVALUATIONS_PER_DIM * problem.dim, POPULATION_RULE
     return problem.max_evaluations, EVALUATIONS_PER_INDIVIDUAL

@@ -1,7 +1,7 @@
 """The run's own settings: the schema ``RunConfig`` and its sections ``Budget``, ``Runner``,
 ``Metrics``, each field with its default, check and doc (``param(default, check, doc)``).
 
-Apart from :mod:`rlns.config` (which registers the schema with Hydra, builds and validates)
+Apart from :mod:`rlns.config.validation` (which registers the schema with Hydra, builds and validates)
 so that ``rlns-run`` checks a command line's types and prints its help without importing
 numpy or an algorithm.
 """
