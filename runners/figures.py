@@ -20,7 +20,7 @@ import numpy as np  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 from rlns import catalogue  # noqa: E402
-from rlns.analysis import load_runs  # noqa: E402
+from rlns.report.analysis import load_runs  # noqa: E402
 from rlns.optimize import minimize  # noqa: E402
 from rlns.catalogue import get_problem  # noqa: E402
 from runners.paper import CEC, HYBRIDS_AND_RIVALS, cell_hash  # noqa: E402

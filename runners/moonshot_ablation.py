@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from rlns.analysis import load_runs, run_parameters
+from rlns.report.analysis import load_runs, run_parameters
 from rlns.league.data import ROW_FOUND, published_cells
 from rlns.problems.cec2013 import FUNCTIONS
 from rlns.problems.cec2013_data import data_folder

@@ -18,7 +18,7 @@ import functools
 
 from hydra import compose, initialize_config_dir
 
-from rlns.analysis import CRITERIA
+from rlns.report.analysis import CRITERIA
 from rlns.catalogue import display_name
 from rlns.config.validation import validate
 from rlns.run.experiment import Cell

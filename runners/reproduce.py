@@ -31,14 +31,14 @@ import pandas as pd
 from rich.console import Console
 from rich.markup import escape
 
-from rlns.analysis import cell_criteria, instance_conflicts, instance_identity, instance_label, load_runs
+from rlns.report.analysis import cell_criteria, instance_conflicts, instance_identity, instance_label, load_runs
 from rlns.run.campaign import Usage
 from rlns.errors import ConfigError
 from rlns.run.experiment import provenance
 from rlns.run.platform import exec_portable, portable_requested
-from rlns.platform_report import COLUMNS as PLATFORM_COLUMNS
+from rlns.report.platform import COLUMNS as PLATFORM_COLUMNS
 from rlns.run.exit_codes import EXIT_INTERRUPTED
-from rlns.platform_report import describe_platforms, platform_mixes
+from rlns.report.platform import describe_platforms, platform_mixes
 from rlns.cli.analyze import write_atomic
 from runners.figures import make_figures
 from runners import reproduce_runs

@@ -14,7 +14,7 @@ import pytest
 
 from rlns.run import platform as platform_info
 from rlns.run.platform import COLUMNS, PLATFORM_KEYS, PORTABLE_ENV, platform_columns
-from rlns.platform_report import describe_platforms, platform_mixes
+from rlns.report.platform import describe_platforms, platform_mixes
 
 from tests.conftest import ROOT
 

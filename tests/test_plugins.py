@@ -15,7 +15,7 @@ import pytest
 from rlns import catalogue, plugins
 
 from rlns.run import code_identity
-from rlns.analysis import code_versions, summarize_cells
+from rlns.report.analysis import code_versions, summarize_cells
 from rlns.cli.overrides import prepare
 from rlns.cli.run import override_keys
 from rlns.config.validation import validate

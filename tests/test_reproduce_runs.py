@@ -13,7 +13,7 @@ from hydra import compose, initialize_config_dir
 from rich.console import Console
 
 from rlns.run import executors
-from rlns.analysis import CRITERIA
+from rlns.report.analysis import CRITERIA
 from rlns.config.validation import validate
 from rlns.run.experiment import Cell
 from rlns.cli.run import CONF_DIR

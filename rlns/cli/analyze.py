@@ -28,10 +28,10 @@ from pathlib import Path
 from rich.console import Console
 from rich.markup import escape
 
-from rlns.analysis import CELL, code_versions, describe_instances, instance_conflicts, load_runs, paper_layout, summarize_cells
-from rlns.platform_report import describe_platforms, platform_mixes
+from rlns.report.analysis import CELL, code_versions, describe_instances, instance_conflicts, load_runs, paper_layout, summarize_cells
+from rlns.report.platform import describe_platforms, platform_mixes
 from rlns.run.results import write_atomic  # also imported from here by runners/
-from rlns.tables import frame_table, to_markdown
+from rlns.report.tables import frame_table, to_markdown
 
 
 def summary_paths(folder: Path) -> tuple[Path, Path]:

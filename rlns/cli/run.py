@@ -47,7 +47,7 @@ def run(cfg) -> None:
     from rlns.run.experiment import Cell, ExperimentLocked, cell_folder, load_cell_rows, pending_seeds, provenance, run_cell
     from rlns.run.platform import check_portable, platform_columns, portable_requested
     from rlns.run.results import ResultFileError
-    from rlns.tables import cell_summary, cell_table
+    from rlns.report.tables import cell_summary, cell_table
 
     console = Console(stderr=True)  # made here: a module-level console would not pickle (submitit)
     try:

@@ -24,8 +24,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from rlns.analysis import code_versions, instance_identity, load_runs
-from rlns.platform_report import COLUMNS as PLATFORM_COLUMNS
+from rlns.report.analysis import code_versions, instance_identity, load_runs
+from rlns.report.platform import COLUMNS as PLATFORM_COLUMNS
 from rlns.errors import DataError
 from rlns.problems.cec2013 import ACCURACY_LEVELS, FUNCTIONS
 
@@ -91,7 +91,7 @@ def folder_runs(folders: list[Path], cells: dict[tuple[str, str], str] | None = 
         "function": runs["problem"].str.removeprefix("cec2013_f").astype(int), "seed": runs["seed"].astype(int),
         **{f: runs[r].astype(int) for f, r in zip(FOUND, ROW_FOUND)},
         "optima": runs["n_global"].astype(int), "evaluations": runs["evaluations"].astype(int), "commit": runs["git_commit"],
-        **{c: runs[c] for c in PLATFORM_COLUMNS if c in runs},  # rlns.platform_report: the platforms a cell pools
+        **{c: runs[c] for c in PLATFORM_COLUMNS if c in runs},  # rlns.report.platform: the platforms a cell pools
     })  # fmt: skip
     return out.sort_values(["entry", "function", "seed"]).reset_index(drop=True)
 

@@ -30,7 +30,7 @@ from rich.console import Console
 from rlns.league import data
 from rlns.league.data import LEVELS, LeagueInputError, cells_from_runs, published_cells
 from rlns.run.platform import exec_portable, portable_requested
-from rlns.platform_report import describe_platforms, platform_mixes
+from rlns.report.platform import describe_platforms, platform_mixes
 from rlns.run.results import write_atomic
 from rlns.run.exit_codes import EXIT_INTERRUPTED
 from rlns.problems.cec2013 import FUNCTIONS

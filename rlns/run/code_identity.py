@@ -21,7 +21,7 @@ The rule (:func:`cell_part`):
   ``algorithm_code``, ``problem_code``) but is not part of the cell's identity, so that a
   change of rlns that leaves the numbers alone (the regression baseline guards them) keeps
   resuming its cells; ``rlns-analyze`` names the code versions a cell pools and the league
-  refuses such a cell (:func:`rlns.analysis.code_versions`).
+  refuses such a cell (:func:`rlns.report.analysis.code_versions`).
 """
 
 from __future__ import annotations

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from rlns.analysis import load_runs, paper_layout, summarize_cells
+from rlns.report.analysis import load_runs, paper_layout, summarize_cells
 from rlns.run.results import compact_problem, run_dir, run_path, write_run
 
 FILES = 10_000

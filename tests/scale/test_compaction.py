@@ -6,7 +6,7 @@ from __future__ import annotations
 import pyarrow.parquet as pq
 
 from rlns.cli import analyze
-from rlns.analysis import load_runs
+from rlns.report.analysis import load_runs
 from tests.reliability.helpers import rlns_run, run_files
 
 FAST = ["algorithm=random_search", "budget.population=30", "budget.iterations=3", "runner.workers=1"]

@@ -27,8 +27,8 @@ import pandas as pd
 from rlns.catalogue import display_name
 from rlns.run.code_identity import short
 from rlns.metrics import summarize
-from rlns.platform_report import COLUMNS as PLATFORM_COLUMNS
-from rlns.platform_report import cell_platforms
+from rlns.report.platform import COLUMNS as PLATFORM_COLUMNS
+from rlns.report.platform import cell_platforms
 from rlns.run.results import ResultFileError, read_results, run_dir, run_path
 
 SUMMARY_COLUMNS = [

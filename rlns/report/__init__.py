@@ -1,0 +1,4 @@
+"""Reports of recorded runs (``rlns-analyze``, the paper's tables): :mod:`.analysis` the
+statistics of cells, :mod:`.tables` the tables, :mod:`.platform` the machines a table's
+runs were made on.
+"""
