@@ -167,8 +167,8 @@ def test_help_is_made_once_then_read_from_the_cache_without_numpy(tmp_path):
     assert len(list((tmp_path / "rlns").glob("run-help-*.txt"))) == 1
 
 
-def test_a_user_function_gets_find_optimas_budget_unless_a_budget_is_given(tmp_path):
-    from rlns.find.optima import EVALUATIONS_PER_DIM, POPULATION_RULE
+def test_a_user_function_gets_one_find_optima_searchs_budget_unless_a_budget_is_given(tmp_path):
+    from rlns.find.optima import POPULATION_RULE, SEARCH_EVALUATIONS_PER_DIM
     from rlns.cli.run import user_function_budget
 
     target = tmp_path / "himmelblau.py"
@@ -177,7 +177,7 @@ def test_a_user_function_gets_find_optimas_budget_unless_a_budget_is_given(tmp_p
     assert user_function_budget(args + ["budget.iterations=7"]) == args + ["budget.iterations=7"]
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
         v = validate(compose("config", overrides=prepare(user_function_budget(args), catalogue.CONF_DIR, override_keys())))
-    assert v.budget.evaluations == EVALUATIONS_PER_DIM * 2 == 20_000
+    assert v.budget.evaluations == SEARCH_EVALUATIONS_PER_DIM * 2 == 20_000
     assert v.budget.population == 20_000 // POPULATION_RULE and v.budget.iterations is None
     from rlns.cli.help import make_run_help
 
@@ -200,7 +200,7 @@ def test_the_summary_line_never_wraps_in_a_narrow_non_terminal(tmp_path):
 
 
 def test_league_help_keeps_its_whole_description():
-    out = subprocess.run([sys.executable, "-m", "rlns.league", "--help"], capture_output=True, text=True, cwd=ROOT)
+    out = subprocess.run([sys.executable, "-m", "rlns.league.table", "--help"], capture_output=True, text=True, cwd=ROOT)
     assert out.returncode == 0
     from rlns.league import table as league
 

@@ -1,5 +1,6 @@
-"""The default budget of a user's function: ``find_optima``'s (rlns.find.optima) and ``rlns-run
-problem=function``'s without a ``budget.*`` (rlns.config.validation)."""
+"""The default budget of a user's function: one search's (``rlns-run problem=function``
+without a ``budget.*``, rlns.config.validation; ``find_optima`` runs replicates on twice it,
+rlns.find.optima)."""
 
-EVALUATIONS_PER_DIM = 10_000  # default max_evaluations = this x dimension
+SEARCH_EVALUATIONS_PER_DIM = 10_000  # one search's default max_evaluations = this x dimension
 POPULATION_RULE = 200  # default population = algorithm budget // this (at least its minimum)

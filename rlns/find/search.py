@@ -37,13 +37,14 @@ def search(algo, problem, *, population: int, seed: int, budget: int, observe, s
     X, f = np.empty((0, problem.dim)), np.empty(0)
     iterations, runs = 0, 0
     while True:
-        left = budget - (problem.evaluations - start)
+        before = problem.evaluations
+        left = budget - (before - start)
         run_seed = seed if runs == 0 else int(np.random.SeedSequence([seed, runs]).generate_state(1)[0])
         asked = []
 
         def shifted(state, base=iterations):
-            asked.append(stop(state, base))  # noqa: B023 (called by the minimize below, in this iteration)
-            return asked[-1]  # noqa: B023 (likewise)
+            asked.append(stop(state, base))  # noqa: B023 (called only by this iteration's minimize)
+            return asked[-1]  # noqa: B023 (the same)
 
         run = minimize(algo, problem, population=population, seed=run_seed, max_evaluations=left, observe=observe, stop=None if stop is None else shifted)
         rX, rf = np.asarray(run.X, dtype=float).reshape(-1, problem.dim), np.asarray(run.f, dtype=float)
@@ -51,6 +52,7 @@ def search(algo, problem, *, population: int, seed: int, budget: int, observe, s
         iterations, runs = iterations + run.iterations, runs + 1
         left = budget - (problem.evaluations - start)
         ended_early = algo.finished(run.state)
-        if any(asked) or not ended_early or left < max(population, RERUN_SHARE * budget):
+        idle = problem.evaluations == before  # a run that evaluated nothing would be run again for ever
+        if any(asked) or not ended_early or idle or left < max(population, RERUN_SHARE * budget):
             return Search(X, f, run.state, iterations, runs)
 
