@@ -3,7 +3,7 @@
     rlns-ik robot=ur5 pose="[x,y,z,roll,pitch,yaw]"     (or a 4x4 as nested lists)
     rlns-ik robot=panda --fixed panda_joint7=0.3 --poses poses.csv --output json
 
-By default :func:`rlns.solve_ik` answers (:mod:`rlns.ik_cli_solve`: keys, ``--poses``,
+By default :func:`rlns.solve_ik` answers (:mod:`rlns.cli.ik_solve`: keys, ``--poses``,
 ``--fixed``). With ``algorithm=<name>`` (or ``population``, ``iterations``, any
 ``algorithm.*`` / ``problem.*`` key) the paper's route runs instead: Hydra-style overrides
 of ``conf/ik.yaml`` (composed with Hydra's compose API, so the problem and algorithm groups
@@ -215,7 +215,7 @@ def run(overrides: list[str], console: Console, output: str = "table", poses: st
 def run_solve_ik(overrides: list[str], console: Console, output: str, poses: str | None, fixed: list[str] | None) -> int:
     """The default route: :func:`rlns.solve_ik` on the pose(s), printed."""
     from rlns.errors import ConfigError
-    from rlns.ik_cli_solve import csv_text, json_text, solve
+    from rlns.cli.ik_solve import csv_text, json_text, solve
 
     try:
         robot, targets, results, seconds = solve(overrides, poses, fixed)
