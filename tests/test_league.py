@@ -1,4 +1,4 @@
-"""The CEC 2013 league (rlns/league.py, league_data.py, league_stats.py, league_figure.py):
+"""The CEC 2013 league (rlns/league/table.py, league_data.py, league_stats.py, league_figure.py):
 cells and ranks on synthetic runs, the published files, the run-by-run tests against hand
 computations, a user's results folder end to end (small real runs), bad input, and the
 +experiment=cec2013 protocol: MaxFEs, the population rule, every budget used."""
@@ -16,11 +16,17 @@ import pyarrow.parquet as pq
 import pytest
 from hydra import compose, initialize_config_dir
 
-from rlns import executors, league, league_data, league_stats
-from rlns.config import validate
+from rlns.run import executors
+
+from rlns.league import table as league
+
+from rlns.league import data as league_data
+
+from rlns.league import stats as league_stats
+from rlns.config.validation import validate
 from rlns.errors import DataError
 from rlns.optimize import minimize
-from rlns.run_cli import CONF_DIR, run
+from rlns.cli.run import CONF_DIR, run
 from tests.test_reproduce_runs import ROW, _rows
 
 NO_MEANS = pd.DataFrame(columns=["entry", "kind", "mean_PR", "source"])
@@ -377,7 +383,7 @@ def test_the_league_scale_writes_the_files_rlns_run_writes_in_one_pool_and_resum
 def test_a_portable_league_restarts_with_the_pins_and_never_runs_without_them(cec2013_data_dir, tmp_path, monkeypatch, capsys):
     # RLNS_PORTABLE=1: the league restarts itself with the pins, as rlns-run does (the exec
     # recorded here); a process without them (the restart faked) stops before any run
-    from rlns.platform_info import PORTABLE_ENV, PORTABLE_FLAG
+    from rlns.run.platform import PORTABLE_ENV, PORTABLE_FLAG
 
     restarts = []
     monkeypatch.setattr(league, "exec_portable", restarts.append)

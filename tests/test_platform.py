@@ -12,9 +12,9 @@ import pandas as pd
 import pyarrow.parquet as pq
 import pytest
 
-from rlns import platform_info
-from rlns.platform_info import COLUMNS, PLATFORM_KEYS, PORTABLE_ENV, platform_columns
-from rlns.platform_report import describe_platforms, platform_mixes
+from rlns.run import platform as platform_info
+from rlns.run.platform import COLUMNS, PLATFORM_KEYS, PORTABLE_ENV, platform_columns
+from rlns.report.platform import describe_platforms, platform_mixes
 
 from tests.conftest import ROOT
 
@@ -22,7 +22,7 @@ from tests.conftest import ROOT
 def _columns_in(env: dict) -> dict:
     """platform_columns() of a fresh process started with ``env`` (none of the pins inherited)."""
     full = {k: v for k, v in os.environ.items() if k not in PORTABLE_ENV and k != platform_info.PORTABLE_FLAG}
-    code = "import json; from rlns.platform_info import platform_columns; print(json.dumps(platform_columns()))"
+    code = "import json; from rlns.run.platform import platform_columns; print(json.dumps(platform_columns()))"
     out = subprocess.run([sys.executable, "-c", code], env={**full, **env}, capture_output=True, text=True, check=True, cwd=ROOT)
     return json.loads(out.stdout)
 
@@ -75,7 +75,7 @@ def test_portable_is_requested_by_option_or_environment(monkeypatch):
 def _rlns_run(tmp_path, *args, env=None):
     full = {k: v for k, v in os.environ.items() if k not in PORTABLE_ENV and k != platform_info.PORTABLE_FLAG}
     return subprocess.run(
-        [sys.executable, "-m", "rlns.run_cli", "problem=himmelblau", "algorithm=ssa_rlns", "budget.population=60",
+        [sys.executable, "-m", "rlns.cli.run", "problem=himmelblau", "algorithm=ssa_rlns", "budget.population=60",
          "budget.iterations=15", "seeds=2", "runner.workers=1", "runner.progress=false", f"runner.results_dir={tmp_path}", *args],
         capture_output=True, text=True, cwd=ROOT, env={**full, **(env or {})},
     )  # fmt: skip
@@ -106,7 +106,7 @@ def test_a_resume_on_another_platform_reuses_the_runs_and_says_so(tmp_path):
     assert "1 of these 2 runs were made on another platform" in " ".join(second.stderr.split())
     rows = _rows(tmp_path)
     assert rows["platform"].nunique() == 2
-    analyzed = subprocess.run([sys.executable, "-m", "rlns.analyze_cli", str(tmp_path / "default"), "--no-write"],
+    analyzed = subprocess.run([sys.executable, "-m", "rlns.cli.analyze", str(tmp_path / "default"), "--no-write"],
                               capture_output=True, text=True, cwd=ROOT)  # fmt: skip
     assert analyzed.returncode == 0, analyzed.stderr  # pooled, and said: not an error
     assert "pools runs of 2 platforms" in " ".join(analyzed.stderr.split())

@@ -12,9 +12,9 @@ import pyarrow.parquet as pq
 import pytest
 from hydra import compose, initialize_config_dir
 
-import rlns.config  # noqa: F401  (registers run_schema, as rlns-run does before it composes)
-from rlns import analyze_cli as analyze
-from rlns.run_cli import CONF_DIR, run
+import rlns.config.validation  # noqa: F401  (registers run_schema, as rlns-run does before it composes)
+from rlns.cli import analyze
+from rlns.cli.run import CONF_DIR, run
 
 SMALL = ["algorithm=random_search", "problem=himmelblau", "budget.population=60", "budget.iterations=15", "runner.progress=false"]
 
@@ -94,7 +94,7 @@ def test_bad_values_exit_before_work(tmp_path, override, field, capsys):
 
 def test_cli_unknown_algorithm_lists_choices(tmp_path):
     out = subprocess.run(
-        [sys.executable, "-m", "rlns.run_cli", "algorithm=nope", f"runner.results_dir={tmp_path}"],
+        [sys.executable, "-m", "rlns.cli.run", "algorithm=nope", f"runner.results_dir={tmp_path}"],
         capture_output=True, text=True,
     )
     assert out.returncode != 0
@@ -103,9 +103,10 @@ def test_cli_unknown_algorithm_lists_choices(tmp_path):
 
 
 def test_rows_written_before_a_column_was_added_stay_readable_resumable_and_countable(tmp_path, monkeypatch):
-    from rlns import experiment, results
-    from rlns.experiment import load_cell_rows
-    from rlns.results import compact_problem, read_results
+    from rlns.run import experiment
+    from rlns.run import results
+    from rlns.run.experiment import load_cell_rows
+    from rlns.run.results import compact_problem, read_results
 
     run(compose_cfg(tmp_path, "seeds=2", "runner.workers=1"))  # two rows of today's schema
     old = {f: f.stat().st_mtime_ns for f in run_files(tmp_path)}

@@ -268,7 +268,7 @@ def test_joints_off_the_path_to_the_end_frame_are_locked(tmp_path):
 
 def cli(*args, capsys=None):
     """(exit status, stdout) of ``rlns-ik args`` in this process."""
-    from rlns.ik_cli import main
+    from rlns.cli.ik import main
 
     with pytest.raises(SystemExit) as exit_:
         main(list(args))

@@ -1,5 +1,5 @@
 """A row's runtime_s excludes compiling: rlns-run compiles HillVallEA's kernels before the
-run's clock starts (rlns/warmup.py). Each test runs in a fresh process with an empty
+run's clock starts (rlns/run/warmup.py). Each test runs in a fresh process with an empty
 numba cache (NUMBA_CACHE_DIR), and switches compiling off as the timed run starts, so a
 kernel the run would still have to compile raises instead of passing silently."""
 
@@ -16,7 +16,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 NO_COMPILE = """
-import rlns.experiment as E
+import rlns.run.experiment as E
 from rlns.algorithms import neighbour_kernels as C
 from rlns.algorithms import hillvallea_kernels as K
 
@@ -43,8 +43,8 @@ def _fresh(code: str, tmp_path) -> subprocess.CompletedProcess:
 def test_rlns_run_compiles_the_kernels_before_the_clock_with_a_cold_cache(algorithm, tmp_path):
     code = NO_COMPILE + f"""
 from hydra import compose, initialize_config_dir
-import rlns.config  # registers run_schema, which compose needs
-from rlns.run_cli import CONF_DIR, run
+import rlns.config.validation  # registers run_schema, which compose needs
+from rlns.cli.run import CONF_DIR, run
 with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
     cfg = compose("config", overrides=["algorithm={algorithm}", "problem=himmelblau", "budget.evaluations=4000",
                                        "seeds=1", "runner.workers=1", "runner.progress=false", "runner.results_dir={tmp_path}"])
@@ -64,8 +64,8 @@ def test_without_the_warm_up_the_same_run_fails_to_compile(tmp_path):
     code = NO_COMPILE + f"""
 E.warm_up = lambda algorithm: None
 from hydra import compose, initialize_config_dir
-import rlns.config  # registers run_schema, which compose needs
-from rlns.run_cli import CONF_DIR, run
+import rlns.config.validation  # registers run_schema, which compose needs
+from rlns.cli.run import CONF_DIR, run
 with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
     cfg = compose("config", overrides=["algorithm=hillvallea", "problem=himmelblau", "budget.evaluations=4000",
                                        "seeds=1", "runner.workers=1", "runner.progress=false", "runner.results_dir={tmp_path}"])

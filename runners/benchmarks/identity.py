@@ -7,7 +7,7 @@ repeats the runs and lists every run whose digest differs from the recorded one 
 that a change meant to leave the arithmetic alone can be shown to leave every bit alone.
 ``--league`` runs the league's protocol instead (``+experiment=cec2013``: its population
 rule and each function's MaxFEs; ``--evaluations`` is then ignored). The compiled kernels
-are warmed first, as ``rlns-run`` does (rlns/warmup.py).
+are warmed first, as ``rlns-run`` does (rlns/run/warmup.py).
 
     python -m runners.benchmarks.identity record results/rs_cmsa_identity.json
     python -m runners.benchmarks.identity check results/rs_cmsa_identity.json
@@ -29,8 +29,8 @@ import numpy as np
 from rlns.catalogue import get_algorithm
 from rlns.optimize import minimize
 from rlns.problems.cec2013 import make
-from rlns.results import write_atomic
-from rlns.warmup import warm_up
+from rlns.run.results import write_atomic
+from rlns.run.warmup import warm_up
 
 ALGORITHMS = ("rs_cmsa_esii", "rs_cmsa")
 FUNCTIONS = (1, 6, 8, 12)
@@ -58,10 +58,10 @@ def budget(name: str, fn: int, evaluations: int | None) -> tuple:
         return algorithm, make(fn), {"population": 1, "max_evaluations": evaluations}
     from hydra import initialize_config_dir
 
-    from rlns.run_cli import CONF_DIR
+    from rlns.conf import CONF_DIR
     from runners.profile_league import league_entry
 
-    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         return league_entry(name, fn)
 
 
