@@ -2,7 +2,7 @@
 
 - :class:`FunctionProblem` wraps a Python callable: *scalar* (``fun(x) -> float`` for one
   point ``x`` of shape ``(d,)``, called once per point, or through ``map(fun, points)``:
-  parallel workers, :mod:`rlns.find_workers`) or *vectorised*
+  parallel workers, :mod:`rlns.find.workers`) or *vectorised*
   (``fun(X) -> (n,)`` for ``X`` of shape ``(n, d)``). Every value is checked: a ``fun``
   that raises, returns the wrong shape or something that is not a number stops with a
   :class:`~rlns.errors.ConfigError` naming the argument and the point. NaN and +-inf are
