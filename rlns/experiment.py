@@ -237,8 +237,8 @@ def execute_run(cell: Cell, seed: int, path: str) -> dict[str, Any]:
         **platform_columns(),  # the worker's own (a Ray worker may be another machine)
         "started_at": started,
         "dim": problem.dim,
-        "final_X": np.asarray(res.state.X, dtype=float).ravel().tolist(),
-        "final_f": np.asarray(res.state.f, dtype=float).tolist(),
+        "final_X": np.asarray(res.final_X, dtype=float).ravel().tolist(),
+        "final_f": np.asarray(res.final_f, dtype=float).tolist(),
         "history_best": res.history["best"].tolist(),
         "history_found": res.history["found"].astype(int).tolist() if "found" in res.history else [],
     }

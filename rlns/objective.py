@@ -9,6 +9,8 @@ call that reaches the budget is truncated: its first ``remaining`` rows are eval
 rows past the budget are not evaluated, not counted, and get ``+inf``, so no algorithm can
 select them; later calls evaluate nothing. The driver (:func:`rlns.optimize.minimize`)
 stops the run once the objective is ``exhausted``. The same rule holds for every algorithm.
+The objective keeps the rows it left unevaluated (:meth:`Objective.evaluated`), so that a
+final population holding one is stored without it (a ``+inf`` it was never worth).
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ class Objective:
         self.max_evaluations = max_evaluations
         self.evaluations = 0
         self.nonfinite = 0
+        self._unevaluated: set[bytes] = set()  # the rows past the budget, as bytes
 
     @property
     def remaining(self) -> int | None:
@@ -42,8 +45,20 @@ class Objective:
             f = np.full(n, np.inf)
             if take:
                 f[:take] = self._values(X[:take])
+            self._skip(X[take:])
             return f
         return self._values(X)
+
+    def _skip(self, X: np.ndarray) -> None:
+        self._unevaluated.update(_row_keys(X))
+
+    def evaluated(self, X: np.ndarray, f: np.ndarray) -> np.ndarray:
+        """Which rows of a population ``(X, f)`` hold a value: all but those whose value is
+        the ``+inf`` of a row this objective left unevaluated (past the budget)."""
+        if not self._unevaluated:
+            return np.ones(len(f), dtype=bool)
+        skipped = np.array([key in self._unevaluated for key in _row_keys(X)], dtype=bool)
+        return ~(skipped & np.isposinf(f))
 
     def _values(self, X: np.ndarray) -> np.ndarray:
         f = np.asarray(self.problem.evaluate(X), dtype=float).reshape(len(X))
@@ -77,3 +92,11 @@ class Share(Objective):
         f = self.run._values(X)
         self.evaluations += len(X)
         return f
+
+    def _skip(self, X: np.ndarray) -> None:
+        self.run._skip(X)  # the run's final population is checked against the run's objective
+
+
+def _row_keys(X: np.ndarray) -> list[bytes]:
+    rows = np.ascontiguousarray(np.asarray(X, dtype=float).reshape(len(X), -1))
+    return [row.tobytes() for row in rows]

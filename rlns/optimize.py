@@ -9,7 +9,9 @@ history: the best value, and whatever the optional ``observe(state)`` returns (a
 scalars, e.g. optima found); ``stop(state)`` returning True ends the run after that
 step (the callback of :func:`rlns.find_optima`). It returns a plain :class:`Result` whose ``X`` and ``f`` are
 the algorithm's answer (:meth:`rlns.algorithms.base.Algorithm.solutions`: the final
-population, or an archive for methods that keep one).
+population, or an archive for methods that keep one). Its ``final_X`` and ``final_f`` are the
+final population less the points the budget left unevaluated (a truncated last step:
+:mod:`rlns.objective`), so that every value stored is the value of its point.
 """
 
 from __future__ import annotations
@@ -39,6 +41,8 @@ class Result:
     runtime_s: float
     history: dict[str, np.ndarray]
     state: State  # the final state (its population: state.X, state.f)
+    final_X: np.ndarray  # state.X less the rows the budget left unevaluated (Objective.evaluated)
+    final_f: np.ndarray
 
 
 def check_budget(algorithm: Algorithm, population: int, iterations: int | None, max_evaluations: int | None) -> None:
@@ -105,6 +109,7 @@ def minimize(
             raise RuntimeError(f"{algorithm.name} made no evaluation in {idle} steps: its budget-only run cannot end")
     runtime = time.perf_counter() - start - observing
     X, f = algorithm.solutions(state)
+    evaluated = objective.evaluated(state.X, state.f)
     return Result(
         X=X,
         f=f,
@@ -114,4 +119,6 @@ def minimize(
         runtime_s=runtime,
         history={k: np.asarray(v) for k, v in history.items()},
         state=state,
+        final_X=np.asarray(state.X)[evaluated],
+        final_f=np.asarray(state.f)[evaluated],
     )
