@@ -8,25 +8,30 @@ module imports nothing of it), which writes its own file (atomically, exclusivel
 every executor gives the same files, seed for seed.
 
 - ``local``: in-process when ``workers == 1``, else a spawn-context process pool whose
-  workers ignore SIGINT: on Ctrl-C the runner alone stops, terminating the workers (their
-  unfinished runs write nothing: a file appears only complete), and says what was saved.
+  workers ignore the stop signals and end by themselves if their parent disappears
+  (:mod:`rlns.interrupts`): on Ctrl-C, SIGTERM or SIGHUP the runner alone stops, killing
+  the workers (their unfinished runs write nothing: a file appears only complete), and
+  says what was saved.
   The pool outlives one cell: the next cell of a multirun (Hydra runs them one after the
   other in this process) reuses its workers, their imports and their built problems,
   as long as the pool size, environment, working directory and ``sys.path`` are the same;
 - ``ray``: one Ray task per run on the cluster at ``address`` (``pip install .[ray]``);
   a task whose worker dies is retried (``max_retries``); a retry that finds its file
-  already written by the dead attempt writes nothing, so nothing is duplicated.
+  already written by the dead attempt writes nothing, so nothing is duplicated. A stop
+  signal cancels the tasks still going (``ray.cancel(force=True)``); a driver killed
+  outright leaves them to Ray, which ends the tasks of a dead driver's job.
 """
 
 from __future__ import annotations
 
 import os
-import signal
 import sys
 from collections.abc import Callable, Iterable
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from multiprocessing import get_context
 from typing import Any
+
+from rlns import interrupts
 
 Done = Callable[[dict[str, Any]], None]
 Work = Callable[[Any, int, str], dict[str, Any]]  # (cell, seed, path) -> summary; module-level, picklable
@@ -63,12 +68,12 @@ def run_tasks(work: Work, tasks: Iterable[tuple[Any, int, str]], workers: int, o
             futures -= finished
         for fut in as_completed(futures):
             on_done(fut.result())
-    except KeyboardInterrupt:  # Ctrl-C: stop the runs still going
+    except KeyboardInterrupt:  # Ctrl-C, SIGTERM, SIGHUP (rlns.interrupts): stop the runs still going
         processes = list((getattr(pool, "_processes", None) or {}).values())  # no public way to stop them
         manager = getattr(pool, "_executor_manager_thread", None)  # shutdown() forgets it
         _close_pool(cancel=True)
         for proc in processes:
-            proc.terminate()
+            proc.kill()  # they ignore SIGTERM
         for proc in processes:
             proc.join()
         _join_manager(manager)
@@ -87,7 +92,7 @@ def _shared_pool(size: int) -> ProcessPoolExecutor:
     key = (size, tuple(sorted(os.environ.items())), os.getcwd(), tuple(sys.path))
     if _POOL.get("key") != key:
         _close_pool()
-        pool = ProcessPoolExecutor(max_workers=size, mp_context=get_context("spawn"), initializer=_ignore_sigint)
+        pool = ProcessPoolExecutor(max_workers=size, mp_context=get_context("spawn"), initializer=interrupts.pool_worker_init, initargs=(os.getpid(),))
         _POOL.update(key=key, pool=pool)
     return _POOL["pool"]
 
@@ -109,10 +114,6 @@ def _join_manager(thread, timeout: float = 10.0) -> None:
         thread.join(timeout)
 
 
-def _ignore_sigint() -> None:
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
 def run_ray(work: Work, cell, jobs: list[tuple[int, str]], address: str | None, max_retries: int, on_done: Done) -> None:
     try:
         import ray
@@ -120,7 +121,8 @@ def run_ray(work: Work, cell, jobs: list[tuple[int, str]], address: str | None, 
         raise RuntimeError("runner=ray needs Ray: pip install -e '.[ray]'") from None
 
     if not ray.is_initialized():
-        ray.init(address=address, log_to_driver=False, include_dashboard=False)
+        with interrupts.handlers_kept():  # ray.init makes SIGTERM exit at once (sys.exit), cancelling nothing
+            ray.init(address=address, log_to_driver=False, include_dashboard=False)
     remote = ray.remote(num_cpus=1, max_retries=max_retries, retry_exceptions=False)(work)
     pending = [remote.remote(cell, seed, path) for seed, path in jobs]
     try:
@@ -128,7 +130,7 @@ def run_ray(work: Work, cell, jobs: list[tuple[int, str]], address: str | None, 
             ready, pending = ray.wait(pending, num_returns=1)
             for ref in ready:
                 on_done(ray.get(ref))
-    except KeyboardInterrupt:
+    except KeyboardInterrupt:  # Ctrl-C, SIGTERM, SIGHUP: cancel (kill) the tasks still going
         for ref in pending:
             ray.cancel(ref, force=True)
         raise

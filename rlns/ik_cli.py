@@ -215,13 +215,22 @@ random reachable pose from pose_seed=N), end_frame=F, population=1000,
 iterations=300, seed=0, algorithm=<name> (rlns-run --help lists them and their
 parameters), and any problem.* / algorithm.* key (conf/problem/puma560_ik.yaml).
 
-exit status: 0 solutions printed; 1 unreachable pose; 2 bad input."""
+exit status: 0 solutions printed; 1 unreachable pose; 2 bad input; 128 + N stopped by
+signal N (130 Ctrl-C, 143 SIGTERM, 129 SIGHUP)."""
 
 
 def main(argv: list[str] | None = None) -> None:
     args = parser().parse_args(list(sys.argv[1:] if argv is None else argv))
     console = Console() if args.output == "table" else Console(stderr=True)
-    sys.exit(run(args.overrides, console, args.output))
+    from rlns.interrupts import exit_status, interrupted, stopping_on_signals
+
+    try:
+        with stopping_on_signals():  # SIGTERM, SIGHUP: as Ctrl-C
+            status = run(args.overrides, console, args.output)
+    except KeyboardInterrupt as err:  # one search, nothing written: nothing to resume
+        print(f"{interrupted(err)}: no solution printed; rerun the same command to search again", file=sys.stderr)
+        status = exit_status(err)
+    sys.exit(status)
 
 
 if __name__ == "__main__":

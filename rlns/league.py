@@ -28,11 +28,11 @@ import pandas as pd
 from rich.console import Console
 
 from rlns import league_data as data
+from rlns.interrupts import exit_status, interrupted, stopping_on_signals
 from rlns.league_data import LEVELS, LeagueInputError, cells_from_runs, published_cells
 from rlns.platform_info import exec_portable, portable_requested
 from rlns.platform_report import describe_platforms, platform_mixes
 from rlns.results import write_atomic
-from rlns.run_cli import EXIT_INTERRUPTED
 from rlns.problems.cec2013 import FUNCTIONS
 
 ALGORITHMS = [
@@ -314,13 +314,14 @@ def main(argv: list[str] | None = None) -> int:
         exec_portable(["-m", "rlns.league", *argv])  # RLNS_PORTABLE=1: restarted with the pins, as rlns-run is
     console = Console()
     try:
-        files, out, cpu_made = _tables(args, console)
+        with stopping_on_signals():  # SIGTERM, SIGHUP: as Ctrl-C
+            files, out, cpu_made = _tables(args, console)
     except LeagueInputError as err:
         console.print(str(err), markup=False, highlight=False, soft_wrap=True)
         return err.status
-    except KeyboardInterrupt:  # the workers are stopped by then; finished runs are in their files
-        console.print("interrupted: every finished run is saved; rerun the same command to resume")
-        return EXIT_INTERRUPTED
+    except KeyboardInterrupt as err:  # the workers are stopped by then; finished runs are in their files
+        console.print(f"{interrupted(err)}: every finished run is saved; rerun the same command to resume", soft_wrap=True)
+        return exit_status(err)
     for name, content in files.items():
         write_atomic(out / name, content)
     for algorithm, seconds in cpu_made.items():

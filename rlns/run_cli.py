@@ -23,7 +23,8 @@ from rlns.conf import CONF_DIR as _CONF_PATH
 from rlns.conf import CONF_PACKAGE
 from rlns.errors import ConfigError, DataError, DataFallbackWarning
 
-EXIT_INTERRUPTED = 130  # 128 + SIGINT, as a shell reports a Ctrl-C
+EXIT_INTERRUPTED = 130  # 128 + SIGINT, as a shell reports a Ctrl-C (other signals: rlns.interrupts.exit_status)
+
 
 
 class _Bar:
@@ -46,6 +47,7 @@ def run(cfg) -> None:
 
     from rlns.config import validate
     from rlns.experiment import Cell, ExperimentLocked, cell_folder, load_cell_rows, pending_seeds, provenance, run_cell
+    from rlns.interrupts import exit_status, interrupted
     from rlns.platform_info import check_portable, platform_columns, portable_requested
     from rlns.results import ResultFileError
     from rlns.tables import cell_summary, cell_table
@@ -78,10 +80,10 @@ def run(cfg) -> None:
     except (ExperimentLocked, ResultFileError) as err:
         console.print("[bold red]error:[/bold red]", escape(str(err)), soft_wrap=True)
         sys.exit(3)
-    except KeyboardInterrupt:  # Ctrl-C: one line, no traceback (workers are stopped by then)
+    except KeyboardInterrupt as err:  # Ctrl-C, SIGTERM, SIGHUP: one line, no traceback (workers are stopped by then)
         saved = len(v.seeds) - len(pending_seeds(cell_folder(cell, v.problem.name, v.algorithm.name), v.seeds))
-        print(f"interrupted: {saved} of {len(v.seeds)} runs saved; rerun the same command to resume", file=sys.stderr)
-        sys.exit(EXIT_INTERRUPTED)
+        print(f"{interrupted(err)}: {saved} of {len(v.seeds)} runs saved; rerun the same command to resume", file=sys.stderr)
+        sys.exit(exit_status(err))
     except Exception:  # say so at once: a multirun would report it only after its last job
         console.print(f"[bold red]{escape(label)} failed:[/bold red]", soft_wrap=True)
         console.print_exception()
@@ -186,11 +188,14 @@ def main() -> None:
     except ConfigError as err:
         Console(stderr=True).print("[bold red]error:[/bold red]", escape(str(err)), soft_wrap=True)
         sys.exit(2)
+    from rlns.interrupts import exit_status, interrupted, stopping_on_signals
+
     try:
-        _app()
-    except KeyboardInterrupt:  # before any run started (composing the config)
-        print("interrupted before any run started", file=sys.stderr)
-        sys.exit(EXIT_INTERRUPTED)
+        with stopping_on_signals():  # SIGTERM, SIGHUP: as Ctrl-C
+            _app()
+    except KeyboardInterrupt as err:  # before any run started (composing the config)
+        print(f"{interrupted(err)} before any run started", file=sys.stderr)
+        sys.exit(exit_status(err))
 
 
 if __name__ == "__main__":

@@ -93,3 +93,44 @@ def test_killed_worker_is_retried_without_duplicates(tmp_path, ray_head):
     assert sorted(killed) == [0, 1, 2, 3]
     for seed in killed:
         assert killed[seed]["final_X"] == reference[seed]["final_X"]
+
+
+def wait_for_ray_tasks(proc, timeout=120.0):
+    deadline = time.monotonic() + timeout
+    while not ray_task_processes():
+        assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
+        time.sleep(0.05)
+    time.sleep(0.3)  # let them get into their runs
+
+
+def ray_tasks_left(wait: float) -> list:
+    deadline = time.monotonic() + wait
+    while ray_task_processes() and time.monotonic() < deadline:
+        time.sleep(0.1)
+    return [p for p in ray_task_processes() if p.status() != psutil.STATUS_ZOMBIE]
+
+
+SLOW_RAY = ["algorithm=pso", "problem=himmelblau", "budget.population=4000", "budget.iterations=300", "seeds=4", "runner=ray"]
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGHUP])
+def test_a_stop_signal_cancels_the_ray_tasks_and_says_how_to_resume(tmp_path, ray_head, signum):
+    """Issue 40, item 1: ray.init made SIGTERM exit the driver at once (sys.exit), its
+    tasks running on."""
+    proc = start_rlns_run(tmp_path / "ray", *SLOW_RAY, f"runner.address={ray_head}")
+    wait_for_ray_tasks(proc)
+    os.kill(proc.pid, signum)
+    stdout, stderr = proc.communicate(timeout=120)
+    assert proc.returncode == 128 + signum, stderr
+    saved = len(run_files(tmp_path / "ray"))
+    name = signal.Signals(signum).name
+    assert stderr.strip().splitlines()[-1] == f"interrupted ({name}): {saved} of 4 runs saved; rerun the same command to resume"
+    assert not ray_tasks_left(wait=5.0), "a Ray task outlived the driver by 5 s"
+
+
+def test_the_tasks_of_a_killed_driver_end(tmp_path, ray_head):
+    proc = start_rlns_run(tmp_path / "ray", *SLOW_RAY, f"runner.address={ray_head}")
+    wait_for_ray_tasks(proc)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait(timeout=30)
+    assert not ray_tasks_left(wait=10.0), "a Ray task of the killed driver ran on for 10 s"
