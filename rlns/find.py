@@ -55,6 +55,7 @@ from typing import Any
 import numpy as np
 from scipy.optimize import OptimizeResult
 
+from rlns import plugins
 from rlns.errors import ConfigError
 from rlns.find_args import algorithm_of, budget_of, plural, seed_of
 from rlns.find_polish import polish_all
@@ -291,7 +292,7 @@ def _label(algo) -> str:
     """The algorithm's name, or its class's path when the name is rlns's own but the class is not."""
     cls = type(algo)
     foreign = algo.name in DEFAULT_ALGORITHM.values() and cls.__module__.split(".")[0] != "rlns"
-    return f"{cls.__module__}.{cls.__qualname__}" if foreign else algo.name
+    return plugins.written_as(cls) if foreign else algo.name
 
 
 def _message(*, keep, f, is_global, late, probe_found, probes, unpolished, stopped, nfev, budget, finite, used,

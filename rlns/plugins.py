@@ -8,7 +8,7 @@ and ``find_optima(..., algorithm=name)``:
    ``algorithm/<name>.yaml`` (and ``problem/<name>.yaml``) laid out as rlns's ``conf/``.
 2. **A target on the command line**: ``algorithm=custom algorithm.target=pkg.mod:Class``
    (or ``path/to/file.py:Class``); the parameters are those of the class's ``Params``
-   (:func:`custom_algorithm`), as ``problem=function problem.target=`` takes a function.
+   (:func:`custom_algorithm`; a class without ``Params`` takes none), as ``problem=function problem.target=`` takes a function.
 3. **An installed package** declaring an entry point in the group ``rlns.algorithms``
    (or ``rlns.problems``): ``<name> = "pkg.mod:Class"`` (examples/crowd_de_plugin).
 
@@ -23,6 +23,7 @@ import dataclasses
 import functools
 import importlib.metadata
 import os
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -124,19 +125,35 @@ def describe(target: str) -> str:
     return ""
 
 
-def check_algorithm_class(obj: Any, field: str) -> type:
+FILE_MODULE_PREFIX = "rlns_user_"  # the module of path/to/file.py (rlns.problems.function.load_target)
+
+
+def written_as(obj: Any) -> str:
+    """How the user names a class or function: ``path/to/file.py:Class`` for one loaded from
+    a file (never its internal module ``rlns_user_<digest>``), else ``package.module.Class``."""
+    module = str(getattr(obj, "__module__", "?"))
+    qualname = str(getattr(obj, "__qualname__", obj))
+    if module.startswith(FILE_MODULE_PREFIX):
+        source = getattr(sys.modules.get(module), "__file__", None)
+        if source:
+            return f"{source}:{qualname}"
+    return f"{module}.{qualname}"
+
+
+def check_algorithm_class(obj: Any, field: str, where: str | None = None) -> type:
     """``obj`` if it is a usable algorithm class (a subclass of
-    :class:`rlns.algorithms.base.Algorithm` with a ``name`` and a dataclass ``Params``),
-    else ConfigError naming ``field``."""
+    :class:`rlns.algorithms.base.Algorithm` with a ``name``; its ``Params``, if it declares
+    one, a dataclass), else ConfigError naming ``field`` and the class as ``where`` (the
+    target as the user wrote it; by default :func:`written_as`)."""
     from rlns.algorithms.base import Algorithm
 
-    where = f"{getattr(obj, '__module__', '?')}.{getattr(obj, '__qualname__', obj)!s}"
+    where = where or written_as(obj)
     if not (isinstance(obj, type) and issubclass(obj, Algorithm)):
         raise ConfigError(field, f"{where}{describe(where)} is not an Algorithm (a subclass of rlns.algorithms.base.Algorithm)")
     if not isinstance(getattr(obj, "name", None), str) or not obj.name:
         raise ConfigError(field, f"{where} sets no name (the class attribute that files its result rows)")
     if not dataclasses.is_dataclass(getattr(obj, "Params", None)):
-        raise ConfigError(field, f"{where}.Params must be a dataclass of its parameters (rlns.params.param)")
+        raise ConfigError(field, f"{where}: its Params must be a dataclass of its parameters (rlns.params.param), or left out for none")
     return obj
 
 
@@ -146,7 +163,7 @@ def load_algorithm(target: Any, field: str = "algorithm.target") -> type:
 
     if target is None:
         raise ConfigError(field, "required: package.module:Class or path/to/file.py:Class (an Algorithm subclass)")
-    cls = check_algorithm_class(load_target(target, field)[0], field)
+    cls = check_algorithm_class(load_target(target, field)[0], field, str(target))
     if cls.__module__.split(".")[0] != "rlns" and cls.name in own_names("algorithm"):
         raise ConfigError(field, f"{target} is named {cls.name!r}, as rlns's own algorithm (its rows would mix); rename it")
     return cls

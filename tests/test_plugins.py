@@ -261,3 +261,45 @@ def test_the_code_of_rlns_own_classes_is_read_once_per_process_and_a_users_at_ev
     code_identity.algorithm_code(walk)
     code_identity.algorithm_code(walk)
     assert len(read) == 3  # the user's class twice
+
+
+BARE = textwrap.dedent(
+    """
+    from rlns.algorithms.base import Algorithm, State
+
+    class Bare(Algorithm):
+        name = "bare"
+
+        def init(self, task):
+            X = task.problem.sample_uniform(task.population, task.rng)
+            return State(X=X, f=task.evaluate(X))
+
+        def step(self, task, state):
+            return state
+
+    class BadParams(Bare):
+        name = "bad_params"
+        Params = dict
+    """
+)
+
+
+def test_a_plugin_without_params_takes_none_and_errors_name_the_users_file(tmp_path):
+    """Issue 40, item 4: on main a class without Params was refused, naming the internal
+    module ``rlns_user_<digest>`` of the file."""
+    path = tmp_path / "bare_mod.py"
+    path.write_text(BARE)
+    target = f"{path}:Bare"
+    v = validate({"algorithm": {"_target_": plugins.CUSTOM_TARGET, "target": target}, "problem": HIMMELBLAU, "budget": BUDGET})
+    assert v.algorithm.name == "bare" and dataclasses.fields(v.algorithm.params) == ()
+    with pytest.raises(ConfigError) as err:
+        validate({"algorithm": {"_target_": plugins.CUSTOM_TARGET, "target": target, "x": 1}, "problem": HIMMELBLAU, "budget": BUDGET})
+    assert err.value.field == "algorithm.x" and "Bare takes no parameters" in str(err.value)
+    with pytest.raises(ConfigError) as err:
+        plugins.load_algorithm(f"{path}:BadParams")
+    assert f"{path}:BadParams: its Params must be a dataclass" in str(err.value) and "rlns_user_" not in str(err.value)
+    loaded = plugins.load_algorithm(target)  # a class of the file, named without loading it again
+    assert plugins.written_as(loaded) == f"{path.resolve()}:Bare"
+    with pytest.raises(ConfigError) as err:
+        plugins.check_algorithm_class(plugins.load_algorithm(target).init, "algorithm.target")
+    assert str(path.resolve()) in str(err.value) and "rlns_user_" not in str(err.value)

@@ -23,6 +23,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from rlns.errors import ConfigError
 from rlns.objective import Objective
 from rlns.params import build_params
 from rlns.problems.base import Problem
@@ -45,15 +46,24 @@ class State:
     iteration: int = 0
 
 
+@dataclasses.dataclass(frozen=True)
+class NoParams:
+    """The parameters of an algorithm that declares no ``Params`` (a plug-in may leave it out)."""
+
+
 class Algorithm(abc.ABC):
-    """Base class: subclasses set ``name`` and ``Params`` and implement init/step."""
+    """Base class: subclasses set ``name`` (and ``Params``, unless they take no parameters)
+    and implement init/step."""
 
     name: ClassVar[str]  # = its config's name, conf/algorithm/<name>.yaml
     label: ClassVar[str | None] = None  # how tables name it (the paper's name); None = name
     needs_evaluations: ClassVar[bool] = False  # True: a run must have an evaluation budget (budget.evaluations)
-    Params: ClassVar[type]
+    Params: ClassVar[type] = NoParams
 
     def __init__(self, **params: Any):
+        if self.Params is NoParams and params:
+            first = sorted(params)[0]
+            raise ConfigError(f"algorithm.{first}", f"{type(self).__name__} takes no parameters (its class declares no Params)")
         self.params = build_params(self.Params, params, prefix="algorithm")
 
     def min_population(self) -> int:
