@@ -30,6 +30,7 @@ from rich.console import Console
 from rlns import league_data as data
 from rlns.interrupts import exit_status, interrupted, stopping_on_signals
 from rlns.league_data import LEVELS, LeagueInputError, cells_from_runs, published_cells
+from rlns.league_fairness import OTHER_BUDGET, VERSIONS, mark_off_budget
 from rlns.platform_info import exec_portable, portable_requested
 from rlns.platform_report import describe_platforms, platform_mixes
 from rlns.results import write_atomic
@@ -142,7 +143,7 @@ def markdown(cells: pd.DataFrame, league: pd.DataFrame, title: str, common: tupl
              "s.e.: standard error over runs (entries with per-run data; the published matrices give means only). "
              "An entry lacking functions is listed unranked, its missing functions named.", ""]  # fmt: skip
     lines += _ranking_lines(league)
-    lines += _settings_lines(set(league.loc[league["kind"] == "rlns", "entry"]))
+    lines += _settings_lines({e.removesuffix(OTHER_BUDGET) for e in league.loc[league["kind"] == "rlns", "entry"]})
     if common is not None:
         functions, table = common
         lines += ["", f"## Ranking on the common functions ({span(functions)}, x 5 levels)", "",
@@ -219,8 +220,10 @@ def _se(value: float) -> str:
 
 
 def build(runs: pd.DataFrame, cells: pd.DataFrame, means: pd.DataFrame, reference: str | None, title: str,
-          notes: list[str], figure: bool) -> dict[str, bytes]:  # fmt: skip
-    """Every output file's bytes: the tables, the tests against ``reference``, the figure."""
+          notes: list[str], figure: bool) -> tuple[dict[str, bytes], list[str]]:  # fmt: skip
+    """Every output file's bytes (the tables, the tests of ``runs`` against ``reference``,
+    the figure) and the ranking's lines for the terminal (rlns.league_fairness)."""
+    from rlns.league_fairness import terminal_lines
     from rlns.league_figure import heatmap_png
     from rlns.league_stats import compare
 
@@ -241,7 +244,7 @@ def build(runs: pd.DataFrame, cells: pd.DataFrame, means: pd.DataFrame, referenc
         out["cec2013_tests.csv"] = tests.to_csv(index=False).encode()
     if figure:
         out["cec2013.png"] = heatmap_png(cells, league.set_index("entry")["rank"], title)
-    return out
+    return out, terminal_lines(league, tests, set(cells.loc[cells["kind"] == "yours", "entry"]))
 
 
 def _competition() -> Path:
@@ -250,17 +253,39 @@ def _competition() -> Path:
     return data_folder(None).parent / "competition"
 
 
+def published(notes: list[str]) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
+    """(per-cell rows, GECCO means, per-run rows) of the published entrants, read from the
+    competition/ folder beside the CEC 2013 data; without the data configured, none (the
+    league ranks the runs it has: their counts are in the rows) and a line in ``notes``."""
+    from rlns.errors import ConfigError, DataError
+
+    try:
+        folder = _competition()
+    except ConfigError:
+        notes.append("published entrants left out: no CEC 2013 data configured (RLNS_CEC2013_DATA unset), and their "
+                     "results are read from competition/ beside it; the runs are ranked from the counts in their rows")  # fmt: skip
+        none = pd.DataFrame(columns=data.CELL_COLUMNS)
+        return none, pd.DataFrame(columns=["entry", "kind", "mean_PR", "source"]), pd.DataFrame(columns=data.RUN_COLUMNS)
+    try:
+        return (*published_cells(folder), data.published_runs(folder))
+    except DataError as err:
+        raise LeagueInputError(str(err), status=2) from None
+
+
 def _reference(name: str, runs: pd.DataFrame) -> str:
+    """The entry ``--reference`` names: as given, or as marked (``name (other budget)``)."""
     with_runs = list(dict.fromkeys(runs["entry"]))
-    if name not in with_runs:
-        raise LeagueInputError(f"--reference: {name!r} has no per-run data; allowed: {', '.join(with_runs)}", status=2)
-    return name
+    for candidate in (name, name + OTHER_BUDGET):
+        if candidate in with_runs:
+            return candidate
+    raise LeagueInputError(f"--reference: {name!r} has no per-run data; allowed: {', '.join(with_runs)}", status=2)
 
 
-def inputs_and_shipped(folders: list[Path]) -> pd.DataFrame:
-    """The per-run frame of the folders' entries and rlns's shipped league runs. A folder's
-    entry named like one of rlns's is shown as ``name (yours)``."""
-    yours = data.folder_runs(folders) if folders else pd.DataFrame(columns=data.RUN_COLUMNS)
+def inputs_and_shipped(folders: list[Path], versions: str = "latest", notes: list[str] | None = None) -> pd.DataFrame:
+    """The per-run frame of the folders' entries (one code version each, ``versions``,
+    what was done appended to ``notes``) and rlns's shipped league runs. A folder's entry
+    named like one of rlns's is shown as ``name (yours)``."""
+    yours = data.folder_runs(folders, versions=versions, notes=notes) if folders else pd.DataFrame(columns=data.RUN_COLUMNS)
     rlns_runs = data.shipped_runs()
     yours = yours.replace({"entry": {e: f"{e} (yours)" for e in set(yours["entry"]) & set(rlns_runs["entry"])}})
     return pd.concat([df for df in (yours, rlns_runs) if len(df)], ignore_index=True) if len(yours) + len(rlns_runs) else yours
@@ -277,13 +302,16 @@ def export_runs(argv: list[str]) -> int:
     ap.add_argument("--update", action="store_true", help="keep the entries of the existing --output table that the "
                     "folders do not hold (an entry the folders hold is replaced whole)")  # fmt: skip
     args = ap.parse_args(argv)
+    notes: list[str] = []
     try:
-        runs = data.folder_runs(args.folders)
+        runs = data.folder_runs(args.folders, notes=notes)
         if args.update:
             runs = data.updated_runs(args.output, runs)
     except LeagueInputError as err:
         print(err, file=sys.stderr)
         return err.status
+    for line in notes:
+        print(f"note: {line}")
     write_atomic(args.output, data.runs_table_bytes(runs))
     print(f"wrote {args.output}: {data.describe(runs)}")
     return 0
@@ -302,6 +330,10 @@ def parse(argv: list[str]) -> argparse.Namespace:
     ap.add_argument("--seeds", type=int, default=None, help="with --scale: override the scale's number of seeds")
     ap.add_argument("--workers", type=int, default=2, help="with --scale: worker processes of the league's one pool")
     ap.add_argument("--tables-only", action="store_true", help="with --scale: tables from the runs already there")
+    ap.add_argument("--other-budgets", action="store_true", help="test run by run also the entries run at another "
+                    "budget than the protocol's MaxFEs (marked '(other budget)'; left out of the tests by default)")  # fmt: skip
+    ap.add_argument("--versions", choices=VERSIONS, default="latest", help="an entry with runs of several versions of its "
+                    "code: rank the latest (default, the others named) or each as its own entry 'name [code digest]'")  # fmt: skip
     return ap.parse_args(argv)
 
 
@@ -315,7 +347,7 @@ def main(argv: list[str] | None = None) -> int:
     console = Console()
     try:
         with stopping_on_signals():  # SIGTERM, SIGHUP: as Ctrl-C
-            files, out, cpu_made = _tables(args, console)
+            files, out, cpu_made, ranking_lines = _tables(args, console)
     except LeagueInputError as err:
         console.print(str(err), markup=False, highlight=False, soft_wrap=True)
         return err.status
@@ -326,27 +358,24 @@ def main(argv: list[str] | None = None) -> int:
         write_atomic(out / name, content)
     for algorithm, seconds in cpu_made.items():
         console.print(f"{algorithm}: {seconds / 60:.1f} min CPU of its runs made")
+    for line in ranking_lines:
+        console.print(line, markup=False, highlight=False, soft_wrap=True)
     console.print(f"wrote {', '.join(str(out / n) for n in files)}", markup=False, highlight=False, soft_wrap=True)
     return 0
 
 
-def _tables(args: argparse.Namespace, console: Console) -> tuple[dict[str, bytes], Path, dict[str, float]]:
+def _tables(args: argparse.Namespace, console: Console) -> tuple[dict[str, bytes], Path, dict[str, float], list[str]]:
     """Every check and computation before anything is written: (files, folder, CPU seconds of
-    the runs made by algorithm)."""
-    from rlns.errors import ConfigError, DataError
-
+    the runs made by algorithm, the ranking's terminal lines)."""
     folders = [*args.folders, *args.results]
     modes = [m for m, on in (("folders", bool(folders)), ("--shipped", args.shipped), ("--scale", args.scale is not None)) if on]
     if len(modes) != 1:
         raise LeagueInputError(f"give exactly one of: results folder(s), --shipped, --scale (got {' and '.join(modes) or 'none'})", status=2)
-    try:
-        published, gecco = published_cells(_competition())
-        published_runs = data.published_runs(_competition())
-    except (DataError, ConfigError) as err:
-        raise LeagueInputError(str(err), status=2) from None
+    said: list[str] = []  # what the league could not do or chose, on the terminal and in cec2013.md
+    published_cells_, gecco, published_runs = published(said)
     cpu_made: dict[str, float] = {}
     if args.scale is None:
-        runs = inputs_and_shipped(folders)
+        runs = inputs_and_shipped(folders, args.versions, said)
         title = "CEC 2013 niching suite: " + (f"{', '.join(map(str, folders))} beside" if folders else "rlns's league beside")
         title += " rlns's league and the published entrants" if folders else " the published entrants"
         out = args.output or Path("results") / ("league" if folders else "tables")
@@ -354,20 +383,30 @@ def _tables(args: argparse.Namespace, console: Console) -> tuple[dict[str, bytes
         runs, cpu_made = _scale_runs(args, console)
         title = f"CEC 2013 niching suite: rlns ({args.scale} scale) beside the published entrants"
         out = args.output or Path("results") / ("tables" if args.scale == "paper" else f"{args.scale}_tables")
+    runs, off = mark_off_budget(runs)
+    for entry, used in off.items():
+        said.append(f"{entry}: {used}; " + ("tested run by run all the same (--other-budgets)" if args.other_budgets
+                    else "left out of the run-by-run tests (--other-budgets tests it)"))  # fmt: skip
     all_runs = pd.concat([df for df in (runs, published_runs) if len(df)], ignore_index=True)
-    yours = runs.loc[runs["kind"] == "yours", "entry"]
-    reference = _reference(args.reference, all_runs) if args.reference else (yours.iloc[0] if len(yours) else None)
+    tested = all_runs if args.other_budgets else all_runs[~all_runs["entry"].isin(off)]
+    yours = list(dict.fromkeys(runs.loc[runs["kind"] == "yours", "entry"]))
+    fair = [e for e in yours if e in set(tested["entry"])]
+    reference = _reference(args.reference, all_runs) if args.reference else (fair or yours or [None])[0]
+    if reference in off and not args.other_budgets:
+        said.append(f"no run-by-run tests: the reference {reference} ran at another budget (--other-budgets tests it)")
+        reference = None
     ours = cells_from_runs(runs)
-    cells = pd.concat([df for df in (ours, published) if len(df)], ignore_index=True)
-    measured = runs[runs["kind"] != "rlns"] if len(runs) else runs  # rows of this machine's folders (shipped rows name no platform)
+    cells = pd.concat([df for df in (ours, published_cells_) if len(df)], ignore_index=True)
+    measured = runs[runs["kind"] != "published"] if len(runs) else runs
     mixes = platform_mixes(measured, ["entry", "function"]) if len(measured) else []
-    for message in mixes:
+    for message in [*said, *mixes]:
         console.print(f"note: {message}", markup=False, highlight=False, soft_wrap=True)
     notes = [f"Entries with per-run data: {data.describe(runs)}." if len(runs) else "",
-             f"{describe_platforms(measured)}." if len(measured) else "", *mixes,
+             f"{describe_platforms(measured)}." if len(measured) else "", *mixes, *(f"{n}." for n in said),
              f"Published with per-run counts (tested run by run against a reference): {', '.join(dict.fromkeys(published_runs['entry']))}; "
-             "the 2013 and 2015 entrants and GECCO 2016-19 publish means only."]  # fmt: skip
-    return build(all_runs, cells, gecco, reference, title, [n for n in notes if n], not args.no_figure), out, cpu_made
+             "the 2013 and 2015 entrants and GECCO 2016-19 publish means only." if len(published_runs) else ""]  # fmt: skip
+    files, lines = build(tested, cells, gecco, reference, title, [n for n in notes if n], not args.no_figure)
+    return files, out, cpu_made, lines
 
 
 def _scale_runs(args: argparse.Namespace, console: Console) -> tuple[pd.DataFrame, dict[str, float]]:

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import gzip
 import io
+import json
 from importlib import resources
 from pathlib import Path
 
@@ -34,6 +35,7 @@ FOUND = [f"found_{label}" for label in LEVELS]  # the per-run frame's count colu
 ROW_FOUND = [f"cec2013_found_{label}" for label in LEVELS]  # the same in a run row (results folder)
 RUN_COLUMNS = ["entry", "kind", "source", "function", "seed", *FOUND, "optima", "evaluations", "commit"]
 CELL_COLUMNS = ["entry", "kind", "function", "accuracy", "PR", "SR", "runs", "run_se", "source"]
+EXPORTED = ["budget", *PLATFORM_COLUMNS]  # beside RUN_COLUMNS in an exported table (runs_table_bytes)
 SHIPPED_RUNS = "league_runs.csv.gz"
 PUBLISHED_YEARS = ("2013", "2015", "2020")
 
@@ -46,18 +48,26 @@ class LeagueInputError(Exception):
         super().__init__(message)
 
 
-def folder_runs(folders: list[Path], cells: dict[tuple[str, str], str] | None = None) -> pd.DataFrame:
-    """The CEC 2013 runs of the given results folders as a per-run frame (kind ``yours``).
+def folder_runs(folders: list[Path], cells: dict[tuple[str, str], str] | None = None, versions: str = "latest",
+                notes: list[str] | None = None) -> pd.DataFrame:  # fmt: skip
+    """The CEC 2013 runs of the given results folders as a per-run frame (kind ``yours``),
+    with each row's evaluation ``budget`` (rlns.league_fairness.row_budget), algorithm
+    ``code`` digest and ``started_at`` beside ``RUN_COLUMNS`` and the platform columns.
 
     An entry is an algorithm (``algorithm`` of the rows); one that appears in several
-    experiments is named ``algorithm (experiment)``. Refused, naming the thing: a missing
-    folder, invalid run files, no CEC 2013 rows, one entry's function run under several
-    configs (variants: give one experiment per variant), rows of one function on several
-    data instances. ``cells`` ((problem, algorithm) -> cfg hash): keep only those cells'
-    rows (rlns's own league: the cells of the current config)."""
+    experiments is named ``algorithm (experiment)``. An entry run under several versions
+    of its code keeps its latest, or ranks each (``versions``, rlns.league_fairness.
+    select_versions; what was done is appended to ``notes``). Refused, naming the thing: a
+    missing folder, invalid run files, no CEC 2013 rows, one entry's function run under
+    several configs (variants: give one experiment per variant), rows of one function on
+    several data instances or problem code versions. ``cells`` ((problem, algorithm) ->
+    cfg hash): keep only those cells' rows (rlns's own league: the cells of the current
+    config)."""
+    from rlns.league_fairness import row_budget, row_code, select_versions
+
     frames = []
     columns = ["experiment", "problem", "algorithm", "cfg_hash", "seed", "n_global", "evaluations", "instance",
-               "git_commit", "algorithm_code", "problem_code", *ROW_FOUND, *PLATFORM_COLUMNS]  # fmt: skip
+               "git_commit", "algorithm_code", "problem_code", "config", "started_at", *ROW_FOUND, *PLATFORM_COLUMNS]  # fmt: skip
     for folder in folders:
         if not Path(folder).is_dir():
             raise LeagueInputError(f"{folder}: results folder not found", status=2)
@@ -75,12 +85,14 @@ def folder_runs(folders: list[Path], cells: dict[tuple[str, str], str] | None = 
     runs = runs.drop_duplicates(["experiment", "problem", "algorithm", "cfg_hash", "seed"])
     several = runs.groupby("algorithm")["experiment"].transform("nunique") > 1
     runs["entry"] = runs["algorithm"].where(~several, runs["algorithm"] + " (" + runs["experiment"] + ")")
-    configs = runs.groupby(["entry", "problem"])["cfg_hash"].unique()
-    for (entry, problem), hashes in configs.items():
-        if len(hashes) > 1:
-            raise LeagueInputError(f"{entry} on {problem}: runs of {len(hashes)} configs (cfg={', '.join(sorted(hashes))}); "
-                                   "give one experiment folder per variant")  # fmt: skip
-    for line in code_versions(runs):  # rlns's own algorithms: the code digest is in the row, not the cell
+    runs["setting"] = runs["config"].map(_setting)
+    _refuse_variants(runs, "setting")  # other parameters or budget: not one entry
+    runs["code"] = runs["algorithm_code"].map(row_code)
+    runs, done = select_versions(runs, versions)  # an edited algorithm: another code digest (and, a plug-in's, cell)
+    if notes is not None:
+        notes.extend(done)
+    _refuse_variants(runs, "cfg_hash")
+    for line in code_versions(runs.drop(columns="algorithm_code")):  # the problem's code (rlns's own: in the row)
         raise LeagueInputError(f"{line}; one code version per cell: rerun at one commit (docs/results.md)")
     identities = runs["instance"].map(instance_identity)
     for problem, ids in identities.groupby(runs["problem"]).unique().items():
@@ -92,8 +104,27 @@ def folder_runs(folders: list[Path], cells: dict[tuple[str, str], str] | None = 
         **{f: runs[r].astype(int) for f, r in zip(FOUND, ROW_FOUND)},
         "optima": runs["n_global"].astype(int), "evaluations": runs["evaluations"].astype(int), "commit": runs["git_commit"],
         **{c: runs[c] for c in PLATFORM_COLUMNS if c in runs},  # rlns.platform_report: the platforms a cell pools
+        "budget": runs["config"].map(row_budget), "code": runs["code"], "started_at": runs["started_at"],
     })  # fmt: skip
     return out.sort_values(["entry", "function", "seed"]).reset_index(drop=True)
+
+
+def _setting(config) -> str:
+    """A row's config without its seed: what its cell's runs share, the code aside."""
+    if not isinstance(config, str):
+        return ""
+    parsed = json.loads(config)
+    parsed.pop("seed", None)
+    return json.dumps(parsed, sort_keys=True)
+
+
+def _refuse_variants(runs: pd.DataFrame, column: str) -> None:
+    """Refuses an entry's function run under several configs (``column``'s values differ)."""
+    for (entry, problem), g in runs.groupby(["entry", "problem"]):
+        if g[column].nunique() > 1:
+            hashes = sorted(set(g["cfg_hash"]))
+            raise LeagueInputError(f"{entry} on {problem}: runs of {len(hashes)} configs (cfg={', '.join(hashes)}); "
+                                   "give one experiment folder per variant")  # fmt: skip
 
 
 def cells_from_runs(runs: pd.DataFrame) -> pd.DataFrame:
@@ -183,7 +214,7 @@ def shipped_runs() -> pd.DataFrame:
 def read_runs_table(handle, name: str) -> pd.DataFrame:
     """A per-run table written by :func:`runs_table_bytes` (gzip CSV, ``RUN_COLUMNS``
     without kind and source)."""
-    runs = pd.read_csv(handle, compression="gzip", dtype={"commit": str})
+    runs = pd.read_csv(handle, compression="gzip", dtype={"commit": str, **dict.fromkeys(PLATFORM_COLUMNS[:4], str)})
     missing = [c for c in RUN_COLUMNS if c not in runs and c not in ("kind", "source")]
     if missing:
         raise LeagueInputError(f"{name}: not a league runs table (missing columns {', '.join(missing)})")
@@ -203,8 +234,10 @@ def updated_runs(path: Path, runs: pd.DataFrame) -> pd.DataFrame:
 
 def runs_table_bytes(runs: pd.DataFrame) -> bytes:
     """The compact per-run table (entry, function, seed, the five counts, optima,
-    evaluations, commit) as gzip CSV bytes; ``mtime=0`` so equal runs give equal bytes."""
-    columns = [c for c in RUN_COLUMNS if c not in ("kind", "source")]
+    evaluations, commit, then the evaluation budget and the platform columns, when the
+    runs have them: a run's platform, digest and SIMD level, travels with its counts) as
+    gzip CSV bytes; ``mtime=0`` so equal runs give equal bytes."""
+    columns = [c for c in RUN_COLUMNS if c not in ("kind", "source")] + [c for c in EXPORTED if c in runs]
     text = runs.sort_values(["entry", "function", "seed"])[columns].to_csv(index=False).encode()
     buffer = io.BytesIO()
     with gzip.GzipFile(fileobj=buffer, mode="wb", mtime=0) as gz:

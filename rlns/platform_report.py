@@ -28,7 +28,7 @@ def describe_platforms(runs: pd.DataFrame) -> str:
     parts = []
     for pid, rows in runs.groupby(ids, sort=True):
         if pid == UNRECORDED:
-            parts.append(f"{UNRECORDED} ({len(rows)} runs written before the platform was recorded)")
+            parts.append(f"{UNRECORDED} ({len(rows)} runs written, or exported, before the platform was kept)")
             continue
         first = rows.iloc[0]
         mode = "portable" if bool(first.get("platform_portable")) else "native"

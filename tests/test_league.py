@@ -20,6 +20,7 @@ from rlns import executors, league, league_data, league_stats
 from rlns.config import validate
 from rlns.errors import DataError
 from rlns.optimize import minimize
+from rlns.platform_info import platform_columns
 from rlns.run_cli import CONF_DIR, run
 from tests.test_reproduce_runs import ROW, _rows
 
@@ -208,42 +209,46 @@ def user_results(cec2013_data_dir, tmp_path_factory):
 
 def test_a_users_folder_is_ranked_beside_everyone_under_the_working_directory(user_results, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    assert league.main([str(user_results)]) == 0
+    assert league.main([str(user_results), "--other-budgets"]) == 0  # 2000 evaluations: tested only when asked
     out = tmp_path / "results" / "league"
     assert sorted(p.name for p in out.iterdir()) == ["cec2013.csv", "cec2013.md", "cec2013.png", "cec2013_tests.csv"]
     text = (out / "cec2013.md").read_text()
     assert "| F3-F5, F7-F20 |" in text and "## Ranking on the common functions (F1-F2, F6, x 5 levels)" in text
-    assert "cde (yours)" in text and "random_search (yours)" in text  # named apart from rlns's own cde
+    assert "cde (yours) (other budget)" in text and "random_search (yours) (other budget)" in text  # apart from rlns's cde
     assert "| hillvallea | **rlns** | 0.881 | 0.001 | 50 |" in text and "RS-CMSA-ESII (2020)" in text
     tests = pd.read_csv(out / "cec2013_tests.csv")
-    assert set(tests["reference"]) == {"cde (yours)"} and set(tests["function"]) == {1, 2, 6}
-    assert {"random_search (yours)", "GaMeDE (2020)"} <= set(tests["entry"])
+    assert set(tests["reference"]) == {"cde (yours) (other budget)"} and set(tests["function"]) == {1, 2, 6}
+    assert {"random_search (yours) (other budget)", "GaMeDE (2020)"} <= set(tests["entry"])
     assert tests["p"].notna().all()  # equal samples (PR 0 everywhere on F6) give p = 1 whatever scipy's version
     assert tests["p_holm"].tolist() == pytest.approx(league_stats.holm(tests["p"].to_numpy()).tolist())
     assert "Not tested (means only, no per-run data): " in text and "NMMSO (2015)" in text.split("Not tested")[1]
     assert (out / "cec2013.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     cells = pd.read_csv(out / "cec2013.csv")
-    mine = cells[(cells["entry"] == "cde (yours)") & (cells["function"] != "mean")]
+    mine = cells[(cells["entry"] == "cde (yours) (other budget)") & (cells["function"] != "mean")]
     assert len(mine) == 15 and set(mine["runs"]) == {3}
 
 
 def test_reference_and_output_options(user_results, tmp_path):
-    assert league.main(["--results", str(user_results), "--reference", "GaMeDE (2020)", "--output", str(tmp_path / "o"), "--no-figure"]) == 0
+    argv = ["--results", str(user_results), "--reference", "GaMeDE (2020)", "--output", str(tmp_path / "o"), "--no-figure"]
+    assert league.main([*argv, "--other-budgets"]) == 0
     tests = pd.read_csv(tmp_path / "o" / "cec2013_tests.csv")
     assert set(tests["reference"]) == {"GaMeDE (2020)"} and not (tmp_path / "o" / "cec2013.png").exists()
-    on_f6 = tests[(tests["entry"] == "cde (yours)") & (tests["function"] == 6)].iloc[0]
+    on_f6 = tests[(tests["entry"] == "cde (yours) (other budget)") & (tests["function"] == 6)].iloc[0]
     assert on_f6["mean_reference"] > on_f6["mean"] and on_f6["outcome"] in "+="
 
 
 def test_export_runs_writes_the_compact_table_the_package_reads(user_results, tmp_path, monkeypatch):
     path = tmp_path / "league_runs.csv.gz"
     assert league.main(["export-runs", str(user_results), "--output", str(path)]) == 0
-    table = pd.read_csv(io.BytesIO(gzip.decompress(path.read_bytes())))
-    assert table.columns.tolist() == ["entry", "function", "seed", *league_data.FOUND, "optima", "evaluations", "commit"]
-    assert len(table) == 2 * 3 * 3 and set(table["evaluations"]) == {2000}
+    table = pd.read_csv(io.BytesIO(gzip.decompress(path.read_bytes())), dtype={"platform": str})  # '17868582e1' is a digest
+    assert table.columns.tolist() == ["entry", "function", "seed", *league_data.FOUND, "optima", "evaluations", "commit",
+                                      "budget", *league_data.PLATFORM_COLUMNS]  # fmt: skip
+    assert len(table) == 2 * 3 * 3 and set(table["evaluations"]) == {2000} and set(table["budget"]) == {2000}
+    here = platform_columns()
+    assert set(table["platform"]) == {here["platform"]} and set(table["platform_simd"]) == {here["platform_simd"]}
     monkeypatch.setattr(league_data, "_package_file", lambda name: tmp_path / name)
     shipped = league_data.shipped_runs()
-    assert set(shipped["kind"]) == {"rlns"} and len(shipped) == 18
+    assert set(shipped["kind"]) == {"rlns"} and len(shipped) == 18 and set(shipped["platform"]) == {here["platform"]}
     from_folder = league_data.folder_runs([user_results])
     assert shipped[league_data.FOUND].to_numpy().tolist() == from_folder[league_data.FOUND].to_numpy().tolist()
     runs = league.inputs_and_shipped([])
@@ -276,6 +281,99 @@ def test_shipped_league_has_every_rlns_entry_its_shipped_runs_first_and_no_tests
         assert row.endswith("| 50 |  | rlns/data/league_runs.csv.gz |")
 
 
+# --- a fair league (issue 40 item 2, 3, 8, 11) -------------------------------------------
+
+
+def test_an_entry_at_another_budget_is_marked_named_and_left_out_of_the_tests(user_results, tmp_path, capsys):
+    out = tmp_path / "o"
+    assert league.main([str(user_results), "--reference", "cde", "--output", str(out), "--no-figure"]) == 0
+    printed = capsys.readouterr().out
+    assert ("note: cde (yours) (other budget): 2000 evaluations per run on 3 function(s) where the protocol's MaxFEs is "
+            "50000 / 200000; left out of the run-by-run tests (--other-budgets tests it)") in printed  # fmt: skip
+    tests = pd.read_csv(out / "cec2013_tests.csv")
+    assert set(tests["reference"]) == {"cde"} and not any("yours" in e for e in tests["entry"])
+    assert "GaMeDE (2020)" in set(tests["entry"])  # the protocol's entries are still tested
+    text = (out / "cec2013.md").read_text()
+    assert "| random_search (yours) (other budget) | **yours** |" in text.replace("|  | ", "| ")
+    assert "| cde | **rlns** |" in text  # the shipped rows are at the protocol's budget: not marked
+    cells = pd.read_csv(out / "cec2013.csv")
+    assert {"cde (yours) (other budget)", "random_search (yours) (other budget)"} <= set(cells["entry"])  # the figure's rows
+    assert league.main([str(user_results), "--output", str(out), "--no-figure"]) == 0  # the default reference: off budget
+    assert "no run-by-run tests: the reference cde (yours) (other budget) ran at another budget" in capsys.readouterr().out
+
+
+def test_the_terminal_shows_the_ranking_top_ten_and_the_users_entries_then_the_files(user_results, tmp_path, capsys):
+    assert league.main([str(user_results), "--other-budgets", "--output", str(tmp_path / "o"), "--no-figure"]) == 0
+    printed = capsys.readouterr().out.splitlines()
+    head = printed.index("ranking by mean peak ratio (20 functions x 5 levels; +/=/-: run-by-run tests against cde (yours) (other budget))")
+    rows = printed[head + 2 : head + 14]
+    assert [int(r.split()[0]) for r in rows[:10]] == sorted(int(r.split()[0]) for r in rows[:10]) and rows[0].split()[0] == "1"
+    mine = {r.split(maxsplit=3)[-1].split("  (missing")[0]: r.split() for r in rows[10:]}
+    assert set(mine) == {"cde (yours) (other budget)", "random_search (yours) (other budget)"}
+    assert mine["cde (yours) (other budget)"][2] == "ref" and re.fullmatch(r"\d+/\d+/\d+", mine["random_search (yours) (other budget)"][2])
+    assert re.fullmatch(r" +\.\.\. and \d+ more entries in cec2013.md", printed[head + 14]) and printed[-1].startswith("wrote ")
+
+
+def test_finished_runs_are_ranked_without_the_cec2013_data(user_results, tmp_path, capsys, monkeypatch):
+    monkeypatch.delenv("RLNS_CEC2013_DATA")
+    assert league.main([str(user_results), "--output", str(tmp_path / "o"), "--no-figure"]) == 0
+    printed = capsys.readouterr().out
+    assert "note: published entrants left out: no CEC 2013 data configured" in printed
+    table = pd.read_csv(tmp_path / "o" / "cec2013.csv")
+    assert set(table["kind"]) == {"yours", "rlns"} and "hillvallea" in set(table["entry"])
+
+
+WALK = """
+from rlns.algorithms.base import Algorithm, State
+
+
+class Walk(Algorithm):
+    name = "walk"
+
+    def init(self, task):
+        X = task.problem.sample_uniform(task.population, task.rng)
+        return State(X=X, f=task.evaluate(X))
+
+    def step(self, task, state):
+        X = task.problem.sample_uniform(task.population, task.rng)
+        f = task.evaluate(X)
+        better = f < state.f
+        state.X[better], state.f[better] = X[better], f[better]
+        return state
+"""
+
+
+def test_an_edited_algorithm_rerun_in_its_folder_ranks_its_latest_version_or_each(cec2013_data_dir, tmp_path, capsys):
+    walk = tmp_path / "walk.py"
+    walk.write_text(WALK)
+    results = tmp_path / "results"
+    _run_cells(results, "mine", ["custom"], [1, 2], f"++algorithm.target={walk}:Walk")
+    walk.write_text(WALK + "# an edit\n")  # the documented way: the edit makes new cells (the code is in the cell hash)
+    _run_cells(results, "mine", ["custom"], [1], f"++algorithm.target={walk}:Walk")
+    codes = league_data.folder_runs([results / "mine"], versions="all")["entry"].value_counts().to_dict()
+    (old, n_old), (new, n_new) = sorted(codes.items(), key=lambda kv: -kv[1])
+    assert (n_old, n_new) == (6, 3)
+    old, new = (e.split("[code ")[1].split("]")[0] for e in (old, new))
+    capsys.readouterr()
+    assert league.main([str(results / "mine"), "--output", str(tmp_path / "o"), "--no-figure"]) == 0
+    assert (f"note: walk: ranked its latest code version, code {new} (3 runs); left out 1 older version: code {old} (6 runs); "
+            "--versions all ranks each version as its own entry") in capsys.readouterr().out  # fmt: skip
+    ranked = pd.read_csv(tmp_path / "o" / "cec2013.csv")
+    assert set(ranked.loc[ranked["kind"] == "yours", "function"]) == {"1", "mean"}  # the latest version's runs only
+    assert league.main([str(results / "mine"), "--versions", "all", "--output", str(tmp_path / "a"), "--no-figure"]) == 0
+    ranked = pd.read_csv(tmp_path / "a" / "cec2013.csv")
+    entries = set(ranked.loc[ranked["kind"] == "yours", "entry"])
+    assert entries == {f"walk [code {old}] (other budget)", f"walk [code {new}] (other budget)"}
+
+
+def test_the_shipped_rows_name_their_platform_as_unrecorded_and_a_folders_by_digest(user_results, tmp_path):
+    assert league.main([str(user_results), "--output", str(tmp_path / "o"), "--no-figure"]) == 0
+    text = (tmp_path / "o" / "cec2013.md").read_text()
+    here = platform_columns()
+    assert f"{here['platform']} (AMD" in text or f"{here['platform']} (" in text
+    assert f"numpy {here['platform_simd']}" in text and "unrecorded (17000 runs written, or exported, before the platform was kept)" in text
+
+
 # --- bad input: one line, exit 2 or 1, nothing written ------------------------------------
 
 
@@ -306,9 +404,9 @@ def test_rows_of_mixed_data_instances_are_refused(user_results, tmp_path, capsys
     _refused(capsys, tmp_path, [str(folder)], 1, "data instances")
 
 
-def test_rows_of_mixed_code_versions_are_refused(user_results, tmp_path, capsys):
-    # rlns's own algorithms keep their code digest in the row, not the cell: a cell pooling two
-    # versions is refused by the league (rlns-analyze only notes it)
+def test_a_cell_of_rlns_own_code_versions_ranks_the_latest(user_results, tmp_path, capsys):
+    # rlns's own algorithms keep their code digest in the row, not the cell: a cell pooling
+    # two versions (a resume after an edit of rlns) ranks the latest, as a plug-in's
     import json
     import shutil
 
@@ -318,9 +416,12 @@ def test_rows_of_mixed_code_versions_are_refused(user_results, tmp_path, capsys)
     table = pq.read_table(first)
     code = json.loads(table.column("algorithm_code")[0].as_py())
     code["digest"] = "0" * 64
-    moved = table.set_column(table.schema.get_field_index("algorithm_code"), "algorithm_code", [[json.dumps(code)]])
-    pq.write_table(moved.replace_schema_metadata(table.schema.metadata), first)
-    _refused(capsys, tmp_path, [str(folder)], 1, "2 code versions")
+    table = table.set_column(table.schema.get_field_index("algorithm_code"), "algorithm_code", [[json.dumps(code)]])
+    table = table.set_column(table.schema.get_field_index("started_at"), "started_at", [["2099-01-01T00:00:00+00:00"]])
+    pq.write_table(table.replace_schema_metadata(table.schema.metadata), first)
+    algorithm = table.column("algorithm")[0].as_py()
+    runs = league_data.folder_runs([folder])
+    assert len(runs[runs["entry"] == algorithm]) == 1 and set(runs.loc[runs["entry"] == algorithm, "code"]) == {"0" * 12}
 
 
 def test_an_algorithm_of_two_experiments_is_two_entries_and_two_configs_of_one_are_refused(user_results, tmp_path, capsys):
@@ -371,7 +472,7 @@ def test_the_league_scale_writes_the_files_rlns_run_writes_in_one_pool_and_resum
     for column in ROW:
         assert ours[column].map(repr).tolist() == theirs[column].map(repr).tolist(), column  # to the bit
     cells = pd.read_csv(tmp_path / "league" / "results" / "quick_tables" / "cec2013.csv")
-    assert set(cells.loc[(cells["entry"] == "cde") & (cells["function"] != "mean"), "function"]) == {"1", "6"}
+    assert set(cells.loc[(cells["entry"] == "cde (other budget)") & (cells["function"] != "mean"), "function"]) == {"1", "6"}
 
 
 def test_a_portable_league_restarts_with_the_pins_and_never_runs_without_them(cec2013_data_dir, tmp_path, monkeypatch, capsys):
@@ -399,7 +500,7 @@ def test_the_league_scale_counts_only_the_cells_of_the_current_config(user_resul
     _run_cells(tmp_path / "results", "cec2013_quick", ["cde"], [2])  # 2000 evaluations: another cell hash
     assert league.main(["--scale", "quick", "--algorithms", "cde", "--tables-only", "--no-figure"]) == 0
     cells = pd.read_csv(tmp_path / "results" / "quick_tables" / "cec2013.csv")
-    cde = cells[(cells["entry"] == "cde") & (cells["function"] != "mean")]
+    cde = cells[(cells["entry"] == "cde (other budget)") & (cells["function"] != "mean")]
     assert set(cde["function"]) == {"1"} and set(cde["runs"]) == {2}
 
 
