@@ -32,7 +32,7 @@ from rlns.interrupts import exit_status, interrupted, stopping_on_signals
 from rlns.league_data import LEVELS, LeagueInputError, cells_from_runs, published_cells
 from rlns.league_fairness import OTHER_BUDGET, VERSIONS, mark_off_budget
 from rlns.platform_info import exec_portable, portable_requested
-from rlns.platform_report import describe_platforms, platform_mixes
+from rlns.platform_report import describe_platforms, platform_mixes, platform_table
 from rlns.results import write_atomic
 from rlns.problems.cec2013 import FUNCTIONS
 
@@ -134,10 +134,11 @@ def span(functions) -> str:
 
 
 def markdown(cells: pd.DataFrame, league: pd.DataFrame, title: str, common: tuple[list[int], pd.DataFrame] | None = None,
-             tests: pd.DataFrame | None = None, notes: list[str] = ()) -> str:  # fmt: skip
+             tests: pd.DataFrame | None = None, notes: list[str] = (), platforms: list[str] = ()) -> str:  # fmt: skip
     """The tables: the ranking, the ranking on the common functions (``common``: those
     functions and their ranking, when an input entry lacks some), the run-by-run tests,
-    then PR (SR) per function and level of each entry that is not published."""
+    the platforms of the entries with runs (``platforms``: rlns.platform_report.
+    platform_table), then PR (SR) per function and level of each entry that is not published."""
     lines = [f"# {title}", "", *(f"{n}  " for n in notes), "",
              "## Ranking by mean peak ratio over the 20 functions x 5 accuracy levels", "",
              "s.e.: standard error over runs (entries with per-run data; the published matrices give means only). "
@@ -152,6 +153,11 @@ def markdown(cells: pd.DataFrame, league: pd.DataFrame, title: str, common: tupl
         lines += _ranking_lines(table)
     if tests is not None:
         lines += _test_lines(tests, league)
+    if platforms:
+        lines += ["", "## Platforms of the runs", "",
+                  "The machine code a run's libraries chose decides its last bits (docs/reproducibility.md): rows of "
+                  "one platform digest are bit-reproducible there. unrecorded: rows written, or exported, before the "
+                  "platform was kept (the shipped table of rlns's league).", "", *platforms]  # fmt: skip
     for entry, g in cells[cells["kind"] != "published"].groupby("entry", sort=False):
         runs = sorted(set(g["runs"].astype(int)))
         lines += ["", f"## {entry}: PR (SR) per function and accuracy level, {'/'.join(map(str, runs))} runs", "",
@@ -220,7 +226,7 @@ def _se(value: float) -> str:
 
 
 def build(runs: pd.DataFrame, cells: pd.DataFrame, means: pd.DataFrame, reference: str | None, title: str,
-          notes: list[str], figure: bool) -> tuple[dict[str, bytes], list[str]]:  # fmt: skip
+          notes: list[str], figure: bool, platforms: list[str] = ()) -> tuple[dict[str, bytes], list[str]]:  # fmt: skip
     """Every output file's bytes (the tables, the tests of ``runs`` against ``reference``,
     the figure) and the ranking's lines for the terminal (rlns.league_fairness)."""
     from rlns.league_fairness import terminal_lines
@@ -236,7 +242,7 @@ def build(runs: pd.DataFrame, cells: pd.DataFrame, means: pd.DataFrame, referenc
             raise LeagueInputError("the input entries have no function in common: run them on at least one same function")
         common = (sorted(shared), ranking(cells, means.iloc[:0], sorted(shared)))
     tests = compare(runs, reference) if reference else None
-    text = markdown(cells, league, title, common, tests, notes)
+    text = markdown(cells, league, title, common, tests, notes, platforms)
     mean_rows = league.assign(function="mean", accuracy="all", PR=league["mean_PR"])[["entry", "kind", "function", "accuracy", "PR", "source"]]
     out = {"cec2013.md": text.encode(),
            "cec2013.csv": pd.concat([cells, mean_rows], ignore_index=True).to_csv(index=False).encode()}  # fmt: skip
@@ -405,7 +411,8 @@ def _tables(args: argparse.Namespace, console: Console) -> tuple[dict[str, bytes
              f"{describe_platforms(measured)}." if len(measured) else "", *mixes, *(f"{n}." for n in said),
              f"Published with per-run counts (tested run by run against a reference): {', '.join(dict.fromkeys(published_runs['entry']))}; "
              "the 2013 and 2015 entrants and GECCO 2016-19 publish means only." if len(published_runs) else ""]  # fmt: skip
-    files, lines = build(tested, cells, gecco, reference, title, [n for n in notes if n], not args.no_figure)
+    platforms = platform_table(measured) if len(measured) else []
+    files, lines = build(tested, cells, gecco, reference, title, [n for n in notes if n], not args.no_figure, platforms)
     return files, out, cpu_made, lines
 
 

@@ -55,3 +55,15 @@ def platform_mixes(runs: pd.DataFrame, cell: list[str]) -> list[str]:
             name = " ".join(f"{k}={v}" for k, v in zip(cell, key if isinstance(key, tuple) else (key,)))
             messages.append(f"{name} pools runs of {len(counts)} platforms: " + ", ".join(f"{p} ({n} runs)" for p, n in counts.items()))
     return messages
+
+
+def platform_table(runs: pd.DataFrame, by: str = "entry") -> list[str]:
+    """A markdown table of the platforms each ``by`` group's rows come from: digest, numpy's
+    SIMD level and the number of runs (``unrecorded``: rows without the platform)."""
+    ids = platform_ids(runs)
+    simd = runs["platform_simd"] if "platform_simd" in runs else pd.Series(None, index=runs.index)
+    lines = [f"| {by} | platform | numpy SIMD level | runs |", "|---|---|---|---|"]
+    for (group, pid), g in runs.assign(_platform=ids).groupby([by, "_platform"], sort=False):
+        level = "" if pid == UNRECORDED else str(simd[g.index].dropna().iloc[0]) if simd[g.index].notna().any() else ""
+        lines.append(f"| {group} | {pid} | {level} | {len(g)} |")
+    return lines

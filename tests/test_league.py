@@ -372,6 +372,9 @@ def test_the_shipped_rows_name_their_platform_as_unrecorded_and_a_folders_by_dig
     here = platform_columns()
     assert f"{here['platform']} (AMD" in text or f"{here['platform']} (" in text
     assert f"numpy {here['platform_simd']}" in text and "unrecorded (17000 runs written, or exported, before the platform was kept)" in text
+    section = text.split("## Platforms of the runs")[1].split("\n## ")[0]
+    assert f"| cde (yours) (other budget) | {here['platform']} | {here['platform_simd']} | 9 |" in section
+    assert "| hillvallea | unrecorded |  | 1000 |" in section
 
 
 # --- bad input: one line, exit 2 or 1, nothing written ------------------------------------
