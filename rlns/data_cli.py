@@ -2,7 +2,14 @@
 
 Reads every problem of the suite from ``PATH`` exactly as a run would (the same readers
 and checks: :func:`rlns.problems.cec2015.make`, :func:`rlns.problems.cec2013.make`) and
-prints one line per problem: ``ok`` with the files' digest, or the defect naming the file.
+prints one line per problem as soon as it is read: ``ok`` with the files' digest and
+names, or the defect naming the file.
+
+Each problem's check evaluates its listed optima once. The CEC 2013 compositions are numba
+kernels compiled on first use: with an empty cache (a fresh install) that compilation took
+21 s of the check's 30 s (40 s under load), for 6-8 points per function. This command
+therefore runs the kernels' same source interpreted (``NUMBA_DISABLE_JIT=1``, set before
+numba is imported): the whole CEC 2013 check reads and evaluates in ~2 s.
 The suite is detected from the layout (``input_data/`` and ``optima/``: CEC 2015;
 ``optima.dat`` or ``data/optima.dat``: CEC 2013), or chosen with ``--suite``.
 Exit status: 0 complete; 1 something missing or broken; 2 not a folder / unknown layout.
@@ -12,7 +19,9 @@ Where the data is published: README, section Data.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 
 from rlns.errors import ConfigError, DataError
@@ -28,9 +37,8 @@ def detect(path: Path) -> str | None:
     return None
 
 
-def check(path: Path, suite: str) -> list[tuple[str, str | None]]:
-    """(problem, None when it reads, else the defect) for every problem of ``suite``."""
-    out = []
+def check(path: Path, suite: str) -> Iterator[tuple[str, str]]:
+    """(problem, ``ok ...`` or the defect) for every problem of ``suite``, one by one."""
     if suite == "cec2015":
         from rlns.problems.cec2015 import PAPER_PROBLEMS, make
 
@@ -43,10 +51,10 @@ def check(path: Path, suite: str) -> list[tuple[str, str | None]]:
         try:
             problem = build()
         except (DataError, ConfigError) as err:
-            out.append((name, str(err).split("; supply the official")[0]))  # the how-to once, at the end
+            yield name, str(err).split("; supply the official")[0]  # the how-to once, at the end
         else:
-            out.append((name, f"ok  sha256 {problem.instance['sha256'][:16]}"))
-    return out
+            files = problem.instance.get("files") or []
+            yield name, f"ok  sha256 {problem.instance['sha256'][:16]}" + (f"  ({', '.join(files)})" if files else "")
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -71,10 +79,12 @@ def main(argv: list[str] | None = None) -> None:
             file=sys.stderr,
         )
         sys.exit(2)
-    results = check(path, suite)
-    width = max(len(name) for name, _ in results)
-    for name, verdict in results:
-        print(f"{name:<{width}}  {verdict}")
+    if "numba" not in sys.modules:
+        os.environ.setdefault("NUMBA_DISABLE_JIT", "1")  # the module's docstring: no 20-40 s compilation
+    results = []
+    for name, verdict in check(path, suite):
+        print(f"{name:<11}  {verdict}", flush=True)
+        results.append((name, verdict))
     bad = sum(not verdict.startswith("ok") for _, verdict in results)
     print(f"{path}: {'complete' if not bad else 'INCOMPLETE'} {suite} suite ({len(results) - bad} of {len(results)} problems read)")
     if bad:

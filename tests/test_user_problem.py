@@ -100,12 +100,21 @@ def test_rlns_data_check_tells_a_complete_suite_from_an_incomplete_one(tmp_path,
     import subprocess
     import sys
 
+    import os
+
+    cache = tmp_path / "numba_cache"  # empty, as after a fresh install
+
     def check(path):
-        return subprocess.run([sys.executable, "-m", "rlns.data_cli", "check", str(path)], capture_output=True, text=True)
+        env = {**os.environ, "NUMBA_CACHE_DIR": str(cache)}
+        return subprocess.run([sys.executable, "-m", "rlns.data_cli", "check", str(path)], capture_output=True, text=True, env=env)
 
     for folder, suite, n in ((cec_data_dir, "cec2015", 10), (cec2013_data_dir, "cec2013", 20)):
         out = check(folder)
         assert out.returncode == 0 and f"complete {suite} suite ({n} of {n} problems read)" in out.stdout
+    lines = out.stdout.splitlines()  # the CEC 2013 check: one line per problem, naming its files
+    assert lines[10].startswith("cec2013_f11  ok  sha256 ") and lines[10].endswith("(optima.dat)")
+    assert lines[19].endswith("(optima.dat, CF4_M_D20.dat)")
+    assert not cache.exists() or not any(cache.rglob("*.nbi"))  # nothing compiled: the check's 20-40 s were numba's
     partial = tmp_path / "partial"
     shutil.copytree(cec_data_dir / "input_data", partial / "input_data")
     shutil.copytree(cec_data_dir / "optima", partial / "optima")
