@@ -31,7 +31,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from multiprocessing import get_context
 from typing import Any
 
-from rlns import interrupts
+from rlns import interrupts, progress
 
 Done = Callable[[dict[str, Any]], None]
 Work = Callable[[Any, int, str], dict[str, Any]]  # (cell, seed, path) -> summary; module-level, picklable
@@ -92,9 +92,17 @@ def _shared_pool(size: int) -> ProcessPoolExecutor:
     key = (size, tuple(sorted(os.environ.items())), os.getcwd(), tuple(sys.path))
     if _POOL.get("key") != key:
         _close_pool()
-        pool = ProcessPoolExecutor(max_workers=size, mp_context=get_context("spawn"), initializer=interrupts.pool_worker_init, initargs=(os.getpid(),))
+        pool = ProcessPoolExecutor(max_workers=size, mp_context=get_context("spawn"), initializer=_worker_init, initargs=(os.getpid(), progress.counter()))
         _POOL.update(key=key, pool=pool)
     return _POOL["pool"]
+
+
+def _worker_init(parent: int, evaluations) -> None:
+    """A pool worker's start: the stop signals left to the runner, an end of its own if the
+    runner disappears (rlns.interrupts), its evaluations counted into the runner's bar
+    (rlns.progress)."""
+    interrupts.pool_worker_init(parent)
+    progress.attach(evaluations)
 
 
 def _close_pool(cancel: bool = False) -> None:

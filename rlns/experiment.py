@@ -249,7 +249,7 @@ def execute_run(cell: Cell, seed: int, path: str) -> dict[str, Any]:
     if extra is not None:
         row.update(extra(X_out, f_out))
     written = write_run(Path(path), row)
-    return {"seed": seed, "found": found, "runtime_s": res.runtime_s, "written": written}
+    return {"seed": seed, "found": found, "runtime_s": res.runtime_s, "evaluations": res.evaluations, "written": written}
 
 
 class CellLock:
@@ -334,7 +334,7 @@ def run_cell(cell: Cell, problem_name: str, algorithm_name: str, seeds: list[int
         remove_stale_temporaries(folder)
         todo = pending_seeds(folder, seeds)
         if progress is not None:
-            progress.start(len(seeds), len(seeds) - len(todo))
+            progress.start(len(seeds), len(seeds) - len(todo), cell.evaluations, counted=runner.backend != "ray")
         jobs = [(seed, str(run_path(folder, seed))) for seed in todo]
         on_done = progress.advance if progress is not None else (lambda out: None)
         executors.execute(execute_run, cell, jobs, runner, on_done)

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from rlns import progress
 from rlns.problems.base import Problem
 
 
@@ -67,8 +68,8 @@ class Objective:
             self.nonfinite += int(bad.sum())
             f = np.where(bad, np.inf, f)
         self.evaluations += len(X)
+        progress.add(len(X))  # the runner's bar, within the run (rlns.progress)
         return f
-
 
 
 class Share(Objective):

@@ -28,18 +28,37 @@ EXIT_INTERRUPTED = 130  # 128 + SIGINT, as a shell reports a Ctrl-C (other signa
 
 
 class _Bar:
-    """Adapter between run_cell's progress calls and a rich progress bar."""
+    """Adapter between run_cell's progress calls and a rich progress bar: the evaluations
+    of the cell's runs, within runs (rlns.progress.Watch), or its runs without an
+    evaluation budget; ``log``: no bar, a line every 30 s instead (no terminal, or
+    ``runner.progress=false``)."""
 
-    def __init__(self, progress, label: str):
-        self.progress, self.label, self.task = progress, label, None
+    def __init__(self, progress, label: str, log: bool):
+        self.progress, self.label, self.log, self.task, self.watch = progress, label, log, None, None
 
-    def start(self, total: int, done: int) -> None:
+    def start(self, total: int, done: int, per_run: int | None = None, counted: bool = True) -> None:
+        from rlns.progress import Watch
+
         if done:  # shown with or without the bar: a rerun says what it did not redo
             self.progress.console.print(f"{escape(self.label)}: reused {done} finished run{'s' if done > 1 else ''} of {total}", soft_wrap=True)
-        self.task = self.progress.add_task(self.label, total=total, completed=done)
+        if per_run is None or done == total:
+            self.task = self.progress.add_task(self.label, total=total, completed=done)
+            return
+        self.task = self.progress.add_task(f"{self.label} (evaluations)", total=(total - done) * per_run)
+        self.watch = Watch(self.progress, self.task, total - done, per_run, self.label, self.progress.console, self.log, counted)
+        self.watch.__enter__()
 
     def advance(self, out: dict) -> None:
-        self.progress.advance(self.task)
+        if self.watch is None:
+            self.progress.advance(self.task)
+        else:
+            self.watch.done(out)
+
+    def close(self) -> None:
+        if self.watch is not None:
+            self.watch.__exit__()
+            if not self.log:
+                self.progress.update(self.task, completed=self.watch.made())
 
 
 def run(cfg) -> None:
@@ -75,8 +94,13 @@ def run(cfg) -> None:
     label = f"{v.algorithm.name} on {v.problem.name}"
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TimeRemainingColumn())
     try:
-        with Progress(*columns, console=console, disable=not v.runner.progress) as progress:
-            folder = run_cell(cell, v.problem.name, v.algorithm.name, v.seeds, v.runner, _Bar(progress, label))
+        log = not (v.runner.progress and console.is_terminal)  # then a line every 30 s (rlns.progress)
+        with Progress(*columns, console=console, disable=log) as progress:
+            bar = _Bar(progress, label, log)
+            try:
+                folder = run_cell(cell, v.problem.name, v.algorithm.name, v.seeds, v.runner, bar)
+            finally:
+                bar.close()
     except (ExperimentLocked, ResultFileError) as err:
         console.print("[bold red]error:[/bold red]", escape(str(err)), soft_wrap=True)
         sys.exit(3)
