@@ -13,6 +13,11 @@ A cell pooling rows of several versions of its algorithm's code (rlns's own algo
 across commits) is named in a note, with each version's seeds; CEC 2013 rows get PR and SR
 at all five accuracy levels.
 
+Beside the tables, figures (rlns.analysis_figures; ``--no-figures`` skips them): the peak
+ratio per problem and accuracy level, one bar per algorithm, and the convergence (best
+value and optima found against evaluations, median and quartiles over seeds), each as
+``<folder>.peak_ratio.png``/``.svg`` and ``<folder>.convergence.png``/``.svg``.
+
 ``rlns-analyze compact RESULTS_FOLDER`` merges the per-run files of each problem into one
 ``compacted.parquet`` per problem folder, without losing a row (reruns and analysis read
 both kinds of file).
@@ -25,6 +30,7 @@ import sys
 from contextlib import ExitStack
 from pathlib import Path
 
+import pandas as pd
 from rich.console import Console
 from rich.markup import escape
 
@@ -71,7 +77,8 @@ def main(argv: list[str] | None = None) -> int:
         return compact(argv[1:])
     parser = argparse.ArgumentParser(prog="rlns-analyze", description=__doc__.split("\n\n")[0])
     parser.add_argument("folder", type=Path, help="an experiment folder, e.g. results/default")
-    parser.add_argument("--no-write", action="store_true", help="print only; do not write summary files")
+    parser.add_argument("--no-write", action="store_true", help="print only; do not write summary files or figures")
+    parser.add_argument("--no-figures", action="store_true", help="write the tables only, no figures")
     args = parser.parse_args(argv)
     console, err = Console(), Console(stderr=True)
     if not args.folder.is_dir():
@@ -105,7 +112,28 @@ def main(argv: list[str] | None = None) -> int:
         write_atomic(md, to_markdown(table, f"# {header}\n\n{instances}"))
         write_atomic(csv, summary.to_csv(index=False))
         console.print(f"wrote {md} and {csv}")
+        if not args.no_figures:
+            for path in _figures(args.folder, summary):
+                console.print(f"wrote {path}", soft_wrap=True, highlight=False)
     return 1 if bad or conflicts else 0
+
+
+def _figures(folder: Path, summary) -> list[Path]:
+    """Draw the figures of ``folder``'s runs beside it, each row under its table label."""
+    from rlns.analysis import LEVELS
+    from rlns.analysis_figures import figure_files
+
+    columns = [*CELL, "seed", "n_global", "found", "evaluations", *(f"cec2013_found_{lv}" for lv in LEVELS), "history_best", "history_found"]
+    runs, _ = load_runs(folder, columns)
+    labels = summary.set_index(CELL)["label"]
+    labels = labels[~labels.index.duplicated()]
+    row_labels = runs.set_index(CELL).index.map(labels.to_dict())
+    stem = folder.resolve()
+    written = []
+    for name, content in figure_files(runs, pd.Series(row_labels, index=runs.index), stem.name).items():
+        write_atomic(stem.with_name(name), content)
+        written.append(stem.with_name(name))
+    return written
 
 
 if __name__ == "__main__":
