@@ -24,7 +24,7 @@ hydra:
   run:
     dir: .
   sweep:
-    dir: ${runner.results_dir}/${experiment_name}/.sweeps
+    dir: ${runner.results_dir}/.sweeps/${experiment_name}  # beside the experiment folder, which holds run files only
     subdir: ${hydra.job.num}
   job:
     chdir: false

@@ -75,7 +75,10 @@ def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     if argv[:1] == ["compact"]:
         return compact(argv[1:])
-    parser = argparse.ArgumentParser(prog="rlns-analyze", description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(prog="rlns-analyze", description=__doc__.split("\n\n")[0],
+                                     epilog="rlns-analyze compact RESULTS_FOLDER: merge the per-run files of each problem "
+                                     "into one compacted.parquet per problem folder, without losing a row "
+                                     "(rlns-analyze compact --help)")  # fmt: skip
     parser.add_argument("folder", type=Path, help="an experiment folder, e.g. results/default")
     parser.add_argument("--no-write", action="store_true", help="print only; do not write summary files or figures")
     parser.add_argument("--no-figures", action="store_true", help="write the tables only, no figures")

@@ -69,7 +69,7 @@ def run(cfg) -> None:
     from rlns.interrupts import exit_status, interrupted
     from rlns.platform_info import check_portable, platform_columns, portable_requested
     from rlns.results import ResultFileError
-    from rlns.tables import cell_summary, cell_table
+    from rlns.tables import cell_summary, cell_table, minima_lines
 
     console = Console(stderr=True)  # made here: a module-level console would not pickle (submitit)
     try:
@@ -117,6 +117,10 @@ def run(cfg) -> None:
     out = Console()
     out.print(cell_table(rows, label))
     out.print(cell_summary(rows), soft_wrap=True, highlight=False)
+    if rows and not rows[0]["n_global"]:  # no known optima (problem=function): what the runs found
+        located = load_cell_rows(folder, ["seed", "final_X", "final_f", "dim"])
+        for line in minima_lines([r for r in located if r["seed"] in set(v.seeds)], v.problem.lower, v.problem.upper):
+            out.print(line, soft_wrap=True, highlight=False, markup=False)
     out.print(f"results: {folder}", soft_wrap=True, highlight=False)
     here = platform_columns()["platform"]
     other = sorted({str(r["platform"] or "unrecorded") for r in rows} - {here})

@@ -48,6 +48,35 @@ def cell_summary(rows: list[dict]) -> str:
     )
 
 
+MINIMA_SHOWN = 10  # the best minima rlns-run lists for a problem without known optima
+MINIMA_RADIUS_SHARE = 0.01  # two points closer than this x the box diagonal are one minimum (as find_optima's default)
+
+
+def minima_lines(rows: list[dict], lower: np.ndarray, upper: np.ndarray) -> list[str]:
+    """The minima the runs found, for a problem without known optima: the final populations
+    of all ``rows`` pooled and merged best first (rlns.niches.seed_merge, radius 1 % of the
+    box diagonal), the best MINIMA_SHOWN, each with its value and how many runs hold it."""
+    from rlns.niches import seed_merge
+
+    X = [np.asarray(r["final_X"], dtype=float).reshape(-1, int(r["dim"])) for r in rows]
+    f = [np.asarray(r["final_f"], dtype=float) for r in rows]
+    run = np.concatenate([np.full(len(fi), i) for i, fi in enumerate(f)]) if f else np.empty(0, int)
+    X, f = (np.concatenate(X), np.concatenate(f)) if X else (np.empty((0, len(lower))), np.empty(0))
+    finite = np.isfinite(f)
+    X, f, run = X[finite], f[finite], run[finite]
+    if not len(f):
+        return []
+    radius = MINIMA_RADIUS_SHARE * float(np.linalg.norm(np.asarray(upper, dtype=float) - np.asarray(lower, dtype=float)))
+    seeds = seed_merge(X, f, radius)
+    lines = [f"minima found: {len(seeds)} distinct in the final populations of {len(rows)} run{'s' if len(rows) > 1 else ''} "
+             f"(merged within {radius:.3g}), best first" + (f"; the best {MINIMA_SHOWN}" if len(seeds) > MINIMA_SHOWN else "")]  # fmt: skip
+    for i in seeds[:MINIMA_SHOWN]:
+        holders = len(set(run[np.linalg.norm(X - X[i], axis=1) <= radius]))
+        point = ", ".join(f"{v:.6g}" for v in X[i])
+        lines.append(f"  f = {f[i]:.10g}  at [{point}]  ({holders} of {len(rows)} runs)")
+    return lines
+
+
 def frame_table(df: pd.DataFrame, title: str) -> Table:
     table = Table(title=title)
     flat = df.reset_index()

@@ -37,3 +37,11 @@ def test_no_figures_writes_the_tables_only(cec2013_data_dir, tmp_path):
     _run_cells(results, "mine", ["random_search"], [1])
     assert analyze_cli.main([str(results / "mine"), "--no-figures"]) == 0
     assert sorted(p.name for p in results.iterdir() if p.is_file()) == ["mine.summary.csv", "mine.summary.md"]
+
+
+def test_help_names_the_compact_command(capsys):
+    import pytest
+
+    with pytest.raises(SystemExit):
+        analyze_cli.main(["--help"])
+    assert "rlns-analyze compact RESULTS_FOLDER: merge the per-run files" in " ".join(capsys.readouterr().out.split())

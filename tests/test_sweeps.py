@@ -64,5 +64,6 @@ def test_a_multirun_launches_one_job_per_distinct_run(tmp_path):
         capture_output=True, text=True, cwd=ROOT,
     )
     assert out.returncode == 0, out.stderr
-    assert sorted(p.name for p in (tmp_path / "paper" / ".sweeps").iterdir() if p.is_dir()) == ["0", "1"]  # was 60 jobs
+    assert sorted(p.name for p in (tmp_path / ".sweeps" / "paper").iterdir() if p.is_dir()) == ["0", "1"]  # was 60 jobs
+    assert not [p.name for p in (tmp_path / "paper").iterdir() if not p.name.startswith("problem=")]  # run files only
     assert "reused" not in out.stdout + out.stderr
