@@ -55,6 +55,7 @@ class Watch:
         self.progress, self.task, self.per_run, self.label, self.console, self.log = progress, task, per_run, label, console, log
         self.total, self.runs, self.finished, self.counted = runs * per_run, runs, 0, counted
         self.start_value, self.credit, self.started = counter().value, 0, time.monotonic()
+        self._first: tuple[float, int] | None = None  # (time, evaluations) when the first were seen
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._loop, name="rlns-progress", daemon=True)
 
@@ -75,8 +76,16 @@ class Watch:
         return max(0, min(self.total, counter().value - self.start_value + self.credit))
 
     def line(self) -> str:
-        made, elapsed = self.made(), time.monotonic() - self.started
-        left = f", about {_clock(elapsed * (self.total - made) / made)} left" if made else ""
+        """The log line; the time left from the rate since the first evaluation was seen
+        (the workers' start-up and warm-up before it are not extrapolated)."""
+        now, made = time.monotonic(), self.made()
+        if made and self._first is None:
+            self._first = (now, made)
+        left = ""
+        if self._first is not None and made > self._first[1]:
+            rate = (made - self._first[1]) / (now - self._first[0])
+            left = f", about {_clock((self.total - made) / rate)} left"
+        elapsed = now - self.started
         return (f"{self.label}: {self.finished}/{self.runs} runs, {made / self.total:.0%} of {self.total:,} evaluations, "
                 f"{_clock(elapsed)} elapsed{left}")  # fmt: skip
 
