@@ -355,6 +355,7 @@ def test_an_edited_algorithm_rerun_in_its_folder_ranks_its_latest_version_or_eac
     assert (n_old, n_new) == (6, 3)
     old, new = (e.split("[code ")[1].split("]")[0] for e in (old, new))
     capsys.readouterr()
+    walk.unlink()  # the plug-in's code no longer importable: its rows are ranked all the same
     assert league.main([str(results / "mine"), "--output", str(tmp_path / "o"), "--no-figure"]) == 0
     assert (f"note: walk: ranked its latest code version, code {new} (3 runs); left out 1 older version: code {old} (6 runs); "
             "--versions all ranks each version as its own entry") in capsys.readouterr().out  # fmt: skip
