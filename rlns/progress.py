@@ -8,7 +8,9 @@ still going. :class:`Watch` polls it every :data:`REFRESH` seconds: on a termina
 the bar (the cell's pending runs x its evaluation budget, with rich's estimate of the time
 left); without a terminal, or with ``runner.progress=false``, it prints a line every
 :data:`LOG_EVERY` seconds. A run that ends short of its budget counts in full as it ends.
-Ray tasks run on other machines: their evaluations count as each run ends.
+On Ray (tasks on other machines, nothing counted here) the bar counts runs, as before: with the
+shared counter made in a Ray driver, tests/scale/test_ray.py saw SIGTERM kill the driver
+(status -15) and a killed driver's tasks run on; the cause was not found.
 """
 
 from __future__ import annotations
@@ -51,9 +53,9 @@ class Watch:
     evaluations each (the bar's total), on ``progress``'s task ``task`` (a rich Progress)
     or, when ``log`` is set, as a line every LOG_EVERY s on ``console``."""
 
-    def __init__(self, progress, task, runs: int, per_run: int, label: str, console, log: bool, counted: bool = True):
+    def __init__(self, progress, task, runs: int, per_run: int, label: str, console, log: bool):
         self.progress, self.task, self.per_run, self.label, self.console, self.log = progress, task, per_run, label, console, log
-        self.total, self.runs, self.finished, self.counted = runs * per_run, runs, 0, counted
+        self.total, self.runs, self.finished = runs * per_run, runs, 0
         self.start_value, self.credit, self.started = counter().value, 0, time.monotonic()
         self._first: tuple[float, int] | None = None  # (time, evaluations) when the first were seen
         self._stop = threading.Event()
@@ -68,9 +70,9 @@ class Watch:
         self._thread.join()
 
     def done(self, out: dict) -> None:
-        """A run ended: its evaluations short of the budget count (all of them, not counted)."""
+        """A run ended: its evaluations short of the budget count too."""
         self.finished += 1
-        self.credit += self.per_run - (int(out.get("evaluations", 0)) if self.counted else 0)
+        self.credit += self.per_run - int(out["evaluations"])
 
     def made(self) -> int:
         return max(0, min(self.total, counter().value - self.start_value + self.credit))

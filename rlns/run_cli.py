@@ -41,11 +41,11 @@ class _Bar:
 
         if done:  # shown with or without the bar: a rerun says what it did not redo
             self.progress.console.print(f"{escape(self.label)}: reused {done} finished run{'s' if done > 1 else ''} of {total}", soft_wrap=True)
-        if per_run is None or done == total:
+        if per_run is None or done == total or not counted:  # Ray's tasks count nothing here: runs
             self.task = self.progress.add_task(self.label, total=total, completed=done)
             return
         self.task = self.progress.add_task(f"{self.label} (evaluations)", total=(total - done) * per_run)
-        self.watch = Watch(self.progress, self.task, total - done, per_run, self.label, self.progress.console, self.log, counted)
+        self.watch = Watch(self.progress, self.task, total - done, per_run, self.label, self.progress.console, self.log)
         self.watch.__enter__()
 
     def advance(self, out: dict) -> None:
