@@ -21,7 +21,6 @@ import pandas as pd
 
 from rlns.analysis import LEVELS, _problem_key
 
-FIGURES = ("peak_ratio", "convergence")
 GRID = np.linspace(0.0, 1.0, 101)  # the share of a run's evaluations the medians are taken at
 
 

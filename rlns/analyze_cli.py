@@ -30,7 +30,6 @@ import sys
 from contextlib import ExitStack
 from pathlib import Path
 
-import pandas as pd
 from rich.console import Console
 from rich.markup import escape
 
@@ -123,6 +122,8 @@ def main(argv: list[str] | None = None) -> int:
 
 def _figures(folder: Path, summary) -> list[Path]:
     """Draw the figures of ``folder``'s runs beside it, each row under its table label."""
+    import pandas as pd
+
     from rlns.analysis import LEVELS
     from rlns.analysis_figures import figure_files
 
