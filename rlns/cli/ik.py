@@ -291,13 +291,22 @@ the paper's algorithms: algorithm=<name> (rlns-run --help lists them) with
 population=1000, iterations=300, seed=0 and any problem.* / algorithm.* key
 (conf/problem/puma560_ik.yaml): the final population is counted and refined.
 
-exit status: 0 solutions printed; 1 unreachable pose; 2 bad input."""
+exit status: 0 solutions printed; 1 unreachable pose; 2 bad input; 128 + N stopped by
+signal N (130 Ctrl-C, 143 SIGTERM, 129 SIGHUP)."""
 
 
 def main(argv: list[str] | None = None) -> None:
     args = parser().parse_intermixed_args(list(sys.argv[1:] if argv is None else argv))
     console = Console() if args.output == "table" else Console(stderr=True)
-    sys.exit(run(args.overrides, console, args.output, args.poses, args.fixed))
+    from rlns.run.interrupts import exit_status, interrupted, stopping_on_signals
+
+    try:
+        with stopping_on_signals():  # SIGTERM, SIGHUP: as Ctrl-C
+            status = run(args.overrides, console, args.output, args.poses, args.fixed)
+    except KeyboardInterrupt as err:  # one search, nothing written: nothing to resume
+        print(f"{interrupted(err)}: no solution printed; rerun the same command to search again", file=sys.stderr)
+        status = exit_status(err)
+    sys.exit(status)
 
 
 if __name__ == "__main__":

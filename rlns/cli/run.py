@@ -22,32 +22,51 @@ from rich.markup import escape
 from rlns.conf import CONF_DIR as _CONF_PATH
 from rlns.conf import CONF_PACKAGE
 from rlns.errors import ConfigError, DataError, DataFallbackWarning
-from rlns.run.exit_codes import EXIT_INTERRUPTED
 
 
 class _Bar:
-    """Adapter between run_cell's progress calls and a rich progress bar."""
+    """Adapter between run_cell's progress calls and a rich progress bar: the evaluations
+    of the cell's runs, within runs (rlns.progress.Watch), or its runs without an
+    evaluation budget; ``log``: no bar, a line every 30 s instead (no terminal, or
+    ``runner.progress=false``)."""
 
-    def __init__(self, progress, label: str):
-        self.progress, self.label, self.task = progress, label, None
+    def __init__(self, progress, label: str, log: bool):
+        self.progress, self.label, self.log, self.task, self.watch = progress, label, log, None, None
 
-    def start(self, total: int, done: int) -> None:
+    def start(self, total: int, done: int, per_run: int | None = None, counted: bool = True) -> None:
+        from rlns.progress import Watch
+
         if done:  # shown with or without the bar: a rerun says what it did not redo
             self.progress.console.print(f"{escape(self.label)}: reused {done} finished run{'s' if done > 1 else ''} of {total}", soft_wrap=True)
-        self.task = self.progress.add_task(self.label, total=total, completed=done)
+        if per_run is None or done == total or not counted:  # Ray's tasks count nothing here: runs
+            self.task = self.progress.add_task(self.label, total=total, completed=done)
+            return
+        self.task = self.progress.add_task(f"{self.label} (evaluations)", total=(total - done) * per_run)
+        self.watch = Watch(self.progress, self.task, total - done, per_run, self.label, self.progress.console, self.log)
+        self.watch.__enter__()
 
     def advance(self, out: dict) -> None:
-        self.progress.advance(self.task)
+        if self.watch is None:
+            self.progress.advance(self.task)
+        else:
+            self.watch.done(out)
+
+    def close(self) -> None:
+        if self.watch is not None:
+            self.watch.__exit__()
+            if not self.log:
+                self.progress.update(self.task, completed=self.watch.made())
 
 
 def run(cfg) -> None:
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
     from rlns.config.validation import validate
+    from rlns.report.tables import cell_summary, cell_table, minima_lines
     from rlns.run.experiment import Cell, ExperimentLocked, cell_folder, load_cell_rows, pending_seeds, provenance, run_cell
+    from rlns.run.interrupts import exit_status, interrupted
     from rlns.run.platform import check_portable, platform_columns, portable_requested
     from rlns.run.results import ResultFileError
-    from rlns.report.tables import cell_summary, cell_table
 
     console = Console(stderr=True)  # made here: a module-level console would not pickle (submitit)
     try:
@@ -72,15 +91,20 @@ def run(cfg) -> None:
     label = f"{v.algorithm.name} on {v.problem.name}"
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TimeRemainingColumn())
     try:
-        with Progress(*columns, console=console, disable=not v.runner.progress) as progress:
-            folder = run_cell(cell, v.problem.name, v.algorithm.name, v.seeds, v.runner, _Bar(progress, label))
+        log = not (v.runner.progress and console.is_terminal)  # then a line every 30 s (rlns.progress)
+        with Progress(*columns, console=console, disable=log) as progress:
+            bar = _Bar(progress, label, log)
+            try:
+                folder = run_cell(cell, v.problem.name, v.algorithm.name, v.seeds, v.runner, bar)
+            finally:
+                bar.close()
     except (ExperimentLocked, ResultFileError) as err:
         console.print("[bold red]error:[/bold red]", escape(str(err)), soft_wrap=True)
         sys.exit(3)
-    except KeyboardInterrupt:  # Ctrl-C: one line, no traceback (workers are stopped by then)
+    except KeyboardInterrupt as err:  # Ctrl-C, SIGTERM, SIGHUP: one line, no traceback (workers are stopped by then)
         saved = len(v.seeds) - len(pending_seeds(cell_folder(cell, v.problem.name, v.algorithm.name), v.seeds))
-        print(f"interrupted: {saved} of {len(v.seeds)} runs saved; rerun the same command to resume", file=sys.stderr)
-        sys.exit(EXIT_INTERRUPTED)
+        print(f"{interrupted(err)}: {saved} of {len(v.seeds)} runs saved; rerun the same command to resume", file=sys.stderr)
+        sys.exit(exit_status(err))
     except Exception:  # say so at once: a multirun would report it only after its last job
         console.print(f"[bold red]{escape(label)} failed:[/bold red]", soft_wrap=True)
         console.print_exception()
@@ -90,6 +114,10 @@ def run(cfg) -> None:
     out = Console()
     out.print(cell_table(rows, label))
     out.print(cell_summary(rows), soft_wrap=True, highlight=False)
+    if rows and not rows[0]["n_global"]:  # no known optima (problem=function): what the runs found
+        located = load_cell_rows(folder, ["seed", "final_X", "final_f", "dim"])
+        for line in minima_lines([r for r in located if r["seed"] in set(v.seeds)], v.problem.lower, v.problem.upper):
+            out.print(line, soft_wrap=True, highlight=False, markup=False)
     out.print(f"results: {folder}", soft_wrap=True, highlight=False)
     here = platform_columns()["platform"]
     other = sorted({str(r["platform"] or "unrecorded") for r in rows} - {here})
@@ -185,11 +213,14 @@ def main() -> None:
     except ConfigError as err:
         Console(stderr=True).print("[bold red]error:[/bold red]", escape(str(err)), soft_wrap=True)
         sys.exit(2)
+    from rlns.run.interrupts import exit_status, interrupted, stopping_on_signals
+
     try:
-        _app()
-    except KeyboardInterrupt:  # before any run started (composing the config)
-        print("interrupted before any run started", file=sys.stderr)
-        sys.exit(EXIT_INTERRUPTED)
+        with stopping_on_signals():  # SIGTERM, SIGHUP: as Ctrl-C
+            _app()
+    except KeyboardInterrupt as err:  # before any run started (composing the config)
+        print(f"{interrupted(err)} before any run started", file=sys.stderr)
+        sys.exit(exit_status(err))
 
 
 if __name__ == "__main__":
