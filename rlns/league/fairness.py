@@ -91,16 +91,16 @@ def select_versions(runs: pd.DataFrame, versions: str = "latest") -> tuple[pd.Da
     return runs[keep].reset_index(drop=True), notes
 
 
-def terminal_lines(league: pd.DataFrame, tests: pd.DataFrame | None, yours: set[str], top: int = TOP) -> list[str]:
+def terminal_lines(league: pd.DataFrame, tests: pd.DataFrame | None, tallies: pd.DataFrame | None, yours: set[str],
+                   top: int = TOP) -> list[str]:
     """The ranking as the terminal shows it: the first ``top`` entries and every one of
-    the user's, with rank, mean PR and the ``+/=/-`` counts against the reference."""
-    from rlns.league.stats import counts
-
+    the user's, with rank, mean PR and the ``+/=/-`` counts against the reference
+    (``tallies``: :func:`rlns.league.stats.counts` of ``tests``)."""
     marks, reference = {}, None
     if tests is not None:
         reference = tests.attrs.get("reference")
-        if len(tests):
-            marks = {r.entry: f"{r.plus}/{r.equal}/{r.minus}" for r in counts(tests).itertuples()}
+        if tallies is not None:
+            marks = {r.entry: f"{r.plus}/{r.equal}/{r.minus}" for r in tallies.itertuples()}
     what = f"; +/=/-: run-by-run tests against {reference}" if reference else ""
     lines = [f"ranking by mean peak ratio (20 functions x 5 levels{what})", f"{'rank':>4}  {'mean PR':>7}  {'+/=/-':>8}  entry"]
     shown = [i for i, entry in enumerate(league["entry"]) if i < top or entry in yours]

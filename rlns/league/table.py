@@ -231,7 +231,7 @@ def build(runs: pd.DataFrame, cells: pd.DataFrame, means: pd.DataFrame, referenc
     the figure) and the ranking's lines for the terminal (rlns.league.fairness)."""
     from rlns.league.fairness import terminal_lines
     from rlns.league.figure import heatmap_png
-    from rlns.league.stats import compare
+    from rlns.league.stats import compare, counts
 
     league = ranking(cells, means)
     inputs = cells[cells["kind"] == "yours"]
@@ -250,7 +250,8 @@ def build(runs: pd.DataFrame, cells: pd.DataFrame, means: pd.DataFrame, referenc
         out["cec2013_tests.csv"] = tests.to_csv(index=False).encode()
     if figure:
         out["cec2013.png"] = heatmap_png(cells, league.set_index("entry")["rank"], title)
-    return out, terminal_lines(league, tests, set(cells.loc[cells["kind"] == "yours", "entry"]))
+    tallies = counts(tests) if tests is not None and len(tests) else None
+    return out, terminal_lines(league, tests, tallies, set(cells.loc[cells["kind"] == "yours", "entry"]))
 
 
 def _competition() -> Path:
