@@ -7,7 +7,7 @@ import xml.etree.ElementTree as ET
 
 import matplotlib.image as mpimg
 
-from rlns import analyze_cli
+from rlns.cli import analyze as analyze_cli
 from tests.test_league import _run_cells
 
 

@@ -9,7 +9,7 @@ import re
 import pytest
 from hydra import compose, initialize_config_dir
 
-import rlns.config  # noqa: F401  (registers run_schema, which compose needs)
+import rlns.config.validation  # noqa: F401  (registers run_schema, which compose needs)
 from rlns import progress
 from rlns.cli.run import CONF_DIR, run
 

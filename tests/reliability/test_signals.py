@@ -13,7 +13,7 @@ import time
 
 import pytest
 
-from rlns.results import check_file
+from rlns.run.results import check_file
 from tests.reliability.helpers import _args, rlns_run, rows_by_seed, run_files
 from tests.reliability.test_messages import SLOW, live_processes_in_group
 
