@@ -144,12 +144,35 @@ def build(cfg: dict) -> tuple[Any, Any]:
 
 
 def register() -> None:
-    """Store ``params/<group>/<name>`` (the defaults of every entry's target) in Hydra's
-    ConfigStore, and the nodes of ``custom`` and of the entry points (once per process and
-    set of config folders; importing :mod:`rlns.config` does it). A plug-in's node is
-    empty, so that no plug-in is imported before it is selected: validation fills in its
-    defaults (:func:`resolve`)."""
+    """Give Hydra's ConfigStore ``params/<group>/<name>`` (the defaults of every entry's
+    target) and the nodes of ``custom`` and of the entry points (once per process and set of
+    config folders; importing :mod:`rlns.config` does it). Nothing is imported here: an
+    entry's node is made when Hydra first looks it up (:class:`_Defaults`), so a run imports
+    the modules of its own algorithm and problem only. A plug-in's node is empty, so that no
+    plug-in is imported before it is selected: validation fills in its defaults
+    (:func:`resolve`)."""
     _register(tuple(plugins.config_dirs(strict=False)), *(tuple(plugins.plugin_names(g)) for g in GROUPS))
+
+
+class _Defaults(dict):
+    """The ConfigStore group ``params/<group>``: every name of ``conf/<group>/`` at once (what
+    Hydra lists), each entry's node (its target's defaults, which imports its module) on
+    its first lookup, which is how Hydra loads one."""
+
+    def __init__(self, group: str, entries: dict):
+        super().__init__({**dict.fromkeys(f"{n}.yaml" for n in names(group)), **entries})
+        self.group = group
+
+    def __getitem__(self, key: str):
+        node = super().__getitem__(key)
+        if node is None:
+            from hydra.core.config_store import ConfigNode
+
+            name = key.removesuffix(".yaml")
+            factory = locate(target(self.group, name), f"{self.group}._target_")
+            node = ConfigNode(key, OmegaConf.structured(defaults(factory)), f"params/{self.group}", None, None)
+            self[key] = node
+        return node
 
 
 @functools.cache
@@ -157,10 +180,9 @@ def _register(config_dirs: tuple, *plugin_names: tuple) -> None:
     from hydra.core.config_store import ConfigStore
 
     store = ConfigStore.instance()
+    params = store.repo.setdefault("params", {})
     for group in GROUPS:
-        for name in names(group):
-            factory = locate(target(group, name), f"{group}._target_")
-            store.store(group=f"params/{group}", name=name, node=defaults(factory))
+        params[group] = _Defaults(group, params.get(group, {}))
         for name in plugins.plugin_names(group):
             node = plugins.entry_point_node(group, name)
             if name not in plugins.config_files(group) and node is not None:
@@ -168,16 +190,6 @@ def _register(config_dirs: tuple, *plugin_names: tuple) -> None:
             store.store(group=f"params/{group}", name=name, node={})
     store.store(group="algorithm", name=plugins.CUSTOM, node={"_target_": plugins.CUSTOM_TARGET})
     store.store(group="params/algorithm", name=plugins.CUSTOM, node=defaults(plugins.custom_algorithm))
-
-
-@functools.cache
-def _register_entry(group: str, name: str) -> None:
-    """Store ``params/<group>/<name>`` alone (what composing that one entry needs), so that
-    a lookup by name (find_optima's default algorithm) imports no other module."""
-    from hydra.core.config_store import ConfigStore
-
-    factory = locate(target(group, name), f"{group}._target_")
-    ConfigStore.instance().store(group=f"params/{group}", name=name, node=defaults(factory))
 
 
 def searchpath_override(config_dirs) -> list[str]:
@@ -191,10 +203,7 @@ def _composed(group: str, name: str, config_dirs: tuple) -> str:
 
     if name not in selectable(group):
         raise ConfigError(group, f"unknown {group} {name!r}; choices: {', '.join(selectable(group))}")
-    if name in names(group) and not config_dirs:
-        _register_entry(group, name)  # one entry of rlns's own: import its module only
-    else:
-        register()
+    register()  # lazily: composing imports this entry's module only
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = compose(overrides=[f"+params/{group}@{group}={name}", f"+{group}={name}", *searchpath_override(config_dirs)])
     return OmegaConf.to_yaml(cfg[group])
@@ -204,8 +213,13 @@ def entry(group: str, name: str, **values: Any) -> dict[str, Any]:
     """The composed config node of the entry ``name`` (``conf/<group>/<name>.yaml`` or a
     plug-in's), updated with ``values``."""
     plugins.check(group)
-    node = _composed(group, name, tuple(plugins.config_dirs()))
-    return {**OmegaConf.to_container(OmegaConf.create(node)), **values}
+    return {**composed(group, name, plugins.config_dirs()), **values}
+
+
+def composed(group: str, name: str, config_dirs) -> dict[str, Any]:
+    """The composed config node of the entry ``name`` with the config folders
+    ``config_dirs``, unchecked (:func:`entry` checks the plug-ins first)."""
+    return OmegaConf.to_container(OmegaConf.create(_composed(group, name, tuple(config_dirs))))
 
 
 def get_algorithm(name: str, **params: Any):

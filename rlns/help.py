@@ -106,9 +106,7 @@ def make_run_help(conf_dir: Path, overrides: list[str]) -> str:
     """The text of ``rlns-run --help``, made anew."""
     from omegaconf import OmegaConf
 
-    from hydra import compose, initialize_config_dir
-
-    from rlns import catalogue, config, plugins  # config: registers run_schema, which compose needs
+    from rlns import catalogue, plugins
     from rlns.params import describe
     from rlns.settings import Budget, Metrics, Runner, RunConfig
 
@@ -136,26 +134,24 @@ def make_run_help(conf_dir: Path, overrides: list[str]) -> str:
                 out += _fmt(prefix + name, default, doc)
     out += ["", "algorithm parameters (algorithm.<name>=value; defaults: conf/algorithm/*.yaml):"]
     known = catalogue.algorithm_names()  # plug-ins too (rlns.plugins)
-    searchpath = catalogue.searchpath_override(plugins.config_dirs(strict=False))
-    with initialize_config_dir(config_dir=str(conf_dir), version_base="1.3"):
-        for name in names:
-            if name not in known:
-                line = f"no algorithm {name!r}; options: {', '.join(known)}"
-                out += textwrap.wrap(line, WIDTH - 2, initial_indent="  ", subsequent_indent="      ")
-                continue
-            try:
-                node = OmegaConf.to_container(compose("config", overrides=[f"algorithm={name}", *searchpath]).algorithm)
-                cfg = catalogue.resolve(node, "algorithm")  # a plug-in's defaults are filled in here
-                cls = catalogue.locate(cfg["_target_"], "algorithm._target_")
-                cls = cls.target_class(cfg) if hasattr(cls, "target_class") else cls  # algorithm=custom
-                docs = {n: d for n, _, d in describe(cls.Params)}
-            except Exception as err:  # an unknown option: say so, list the others
-                out.append(f"  {name}: {err}")
-                continue
-            out.append(f" {name} ({cfg.get('_target_')})")
-            for key, value in cfg.items():
-                if key != "_target_":
-                    out += _fmt(key, value, docs.get(key, ""), indent=3)
+    for name in names:
+        if name not in known:
+            line = f"no algorithm {name!r}; options: {', '.join(known)}"
+            out += textwrap.wrap(line, WIDTH - 2, initial_indent="  ", subsequent_indent="      ")
+            continue
+        try:  # the entry alone, as a run config composes it (tests/test_config.py), not a whole run config
+            node = catalogue.composed("algorithm", name, plugins.config_dirs(strict=False))
+            cfg = catalogue.resolve(node, "algorithm")  # a plug-in's defaults are filled in here
+            cls = catalogue.locate(cfg["_target_"], "algorithm._target_")
+            cls = cls.target_class(cfg) if hasattr(cls, "target_class") else cls  # algorithm=custom
+            docs = {n: d for n, _, d in describe(cls.Params)}
+        except Exception as err:  # an unknown option: say so, list the others
+            out.append(f"  {name}: {err}")
+            continue
+        out.append(f" {name} ({cfg.get('_target_')})")
+        for key, value in cfg.items():
+            if key != "_target_":
+                out += _fmt(key, value, docs.get(key, ""), indent=3)
     out += [
         "",
         "problem fields (problem.<name>=value): documented in each conf/problem/*.yaml;",

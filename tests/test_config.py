@@ -169,7 +169,7 @@ out = {}
 for group in catalogue.GROUPS:
     for name in catalogue.names(group):
         ConfigStore.instance().repo.pop("params", None)  # as in a fresh process: nothing registered
-        catalogue._register_entry.cache_clear()
+        catalogue._register.cache_clear()
         catalogue._composed.cache_clear()
         out[f"{group}/{name}"] = catalogue.entry(group, name)
 json.dump(out, sys.stdout)
@@ -195,3 +195,20 @@ def test_looking_up_one_algorithm_by_name_imports_no_other_entry():
     loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert "rlns.algorithms.hillvallea" in loaded
     assert "rlns.algorithms.cde" not in loaded and "rlns.problems.cec2013" not in loaded and "'numba" not in loaded
+
+
+def test_registering_the_catalogue_imports_no_entry_and_composing_imports_only_the_chosen_ones():
+    import subprocess
+    import sys
+
+    code = ("import sys\nfrom hydra import compose, initialize_config_dir\nimport rlns.config\nfrom rlns import catalogue\n"
+            "def loaded():\n    return sorted(m for m in sys.modules if m.startswith(('rlns.algorithms.', 'rlns.problems.')))\n"
+            "print(loaded())\n"
+            "with initialize_config_dir(config_dir=str(catalogue.CONF_DIR), version_base='1.3'):\n"
+            "    cfg = compose('config', overrides=['algorithm=cde', 'problem=himmelblau'])\n"
+            "print(loaded())\nprint(cfg.algorithm.scale_factor, cfg.problem._target_)\n")  # fmt: skip
+    before, after, values = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.splitlines()
+    assert before == "[]"
+    assert "'rlns.algorithms.cde'" in after and "'rlns.problems.toy'" in after
+    assert "rlns.algorithms.ssa'" not in after and "rlns.problems.cec2013'" not in after and "rlns.problems.ik" not in after
+    assert values.split() == ["0.9", "rlns.problems.toy.make_himmelblau"]
