@@ -28,11 +28,6 @@ from pathlib import Path
 from rich.console import Console
 from rich.markup import escape
 
-from rlns.analysis import CELL, code_versions, describe_instances, instance_conflicts, load_runs, paper_layout, summarize_cells
-from rlns.platform_report import describe_platforms, platform_mixes
-from rlns.results import write_atomic  # also imported from here by runners/
-from rlns.tables import frame_table, to_markdown
-
 
 def summary_paths(folder: Path) -> tuple[Path, Path]:
     """``<folder>.summary.md`` and ``.csv``, beside the folder."""
@@ -73,6 +68,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("folder", type=Path, help="an experiment folder, e.g. results/default")
     parser.add_argument("--no-write", action="store_true", help="print only; do not write summary files")
     args = parser.parse_args(argv)
+    # imported once the arguments are read, so that --help and a usage error answer at once (no pandas, pyarrow)
+    from rlns.analysis import CELL, code_versions, describe_instances, instance_conflicts, load_runs, paper_layout, summarize_cells
+    from rlns.platform_report import describe_platforms, platform_mixes
+    from rlns.results import write_atomic
+    from rlns.tables import frame_table, to_markdown
+
     console, err = Console(), Console(stderr=True)
     if not args.folder.is_dir():
         err.print("[bold red]error:[/bold red]", escape(f"{args.folder}: no such results folder"), soft_wrap=True)

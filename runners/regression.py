@@ -40,7 +40,7 @@ from rlns import catalogue, metrics
 from rlns.config import validate
 from rlns.optimize import minimize
 from rlns.platform_info import platform_columns
-from rlns.analyze_cli import write_atomic
+from rlns.results import write_atomic
 from rlns.run_cli import CONF_DIR
 
 ROOT = Path(__file__).resolve().parents[1]

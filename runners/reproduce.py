@@ -39,7 +39,7 @@ from rlns.platform_info import exec_portable, portable_requested
 from rlns.platform_report import COLUMNS as PLATFORM_COLUMNS
 from rlns.run_cli import EXIT_INTERRUPTED
 from rlns.platform_report import describe_platforms, platform_mixes
-from rlns.analyze_cli import write_atomic
+from rlns.results import write_atomic
 from runners.figures import make_figures
 from runners import reproduce_runs
 from runners.paper import IK_COLUMNS, SCALES, TABLES, TableSpec, cell_hash, scale_overrides

@@ -21,6 +21,7 @@ from rlns.errors import ConfigError
 from rlns.run_cli import CONF_DIR, override_keys, override_types
 
 from tests.conftest import ROOT
+from tests.inprocess import call
 
 
 def _numeric(cls) -> list[str]:
@@ -92,10 +93,7 @@ def test_a_misspelt_parameter_gets_the_closest_name():
 
 @pytest.mark.parametrize("override, field", [("seeds=abc", "seeds"), ("budget.population=abc", "budget.population")])
 def test_rlns_run_exits_2_naming_the_field(tmp_path, override, field):
-    out = subprocess.run(
-        [sys.executable, "-m", "rlns.run_cli", override, f"runner.results_dir={tmp_path}"],
-        capture_output=True, text=True, cwd=ROOT,
-    )
+    out = call("rlns.run_cli", [override, f"runner.results_dir={tmp_path}"], cwd=ROOT)
     assert out.returncode == 2 and f"{field}: expected an integer, got 'abc'" in out.stderr
     assert not any(tmp_path.iterdir())  # no work
 
@@ -188,10 +186,11 @@ def test_the_summary_line_never_wraps_in_a_narrow_non_terminal(tmp_path):
     import os
     import re
 
-    out = subprocess.run(
-        [sys.executable, "-m", "rlns.run_cli", "problem=himmelblau", "algorithm=cde", "budget.population=40",
-         "budget.iterations=5", "seeds=2", "runner.workers=1", "runner.progress=false", f"runner.results_dir={tmp_path}"],
-        capture_output=True, text=True, cwd=ROOT, env={**os.environ, "COLUMNS": "40"},
+    out = call(
+        "rlns.run_cli",
+        ["problem=himmelblau", "algorithm=cde", "budget.population=40", "budget.iterations=5", "seeds=2", "runner.workers=1",
+         "runner.progress=false", f"runner.results_dir={tmp_path}"],
+        cwd=ROOT, env={**os.environ, "COLUMNS": "40"},
     )  # fmt: skip
     assert out.returncode == 0, out.stderr
     assert any(re.fullmatch(r"runs 2  PeakRatio \d\.\d{4}  SuccessRate \d\.\d{4}  ANOF \d+\.\d{4}  mean run time \d+\.\d\d s", line)
@@ -200,7 +199,7 @@ def test_the_summary_line_never_wraps_in_a_narrow_non_terminal(tmp_path):
 
 
 def test_league_help_keeps_its_whole_description():
-    out = subprocess.run([sys.executable, "-m", "rlns.league", "--help"], capture_output=True, text=True, cwd=ROOT)
+    out = call("rlns.league", ["--help"], cwd=ROOT)
     assert out.returncode == 0
     from rlns import league
 

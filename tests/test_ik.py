@@ -14,6 +14,7 @@ from rlns.errors import ConfigError
 from rlns.optimize import minimize
 from rlns.problems.ik import ik_solutions, load_robot, make, raw_solutions, refined_solutions
 from rlns.problems.ik.solutions import merge, pose_errors, wrap_angles
+from tests.inprocess import call
 
 # Random starts for "refinement from many starts": measured on 20 well-separated poses
 # per robot, 60 uniform starts already gave all 8 solutions on 20/20; 120 for margin.
@@ -322,10 +323,8 @@ REACHABLE = ["robot=ur5", "algorithm=random_search", "population=120", "iteratio
 
 def test_cli_help_and_json_and_csv_outputs_hold_every_solution_in_full(capsys):
     import json
-    import subprocess
-    import sys
 
-    out = subprocess.run([sys.executable, "-m", "rlns.ik_cli", "--help"], capture_output=True, text=True)
+    out = call("rlns.ik_cli", ["--help"])
     assert out.returncode == 0 and "--output {table,json,csv}" in out.stdout and "pose_seed" in out.stdout
     from rlns.ik_cli import main
 

@@ -17,6 +17,7 @@ from rlns.platform_info import COLUMNS, PLATFORM_KEYS, PORTABLE_ENV, platform_co
 from rlns.platform_report import describe_platforms, platform_mixes
 
 from tests.conftest import ROOT
+from tests.inprocess import call
 
 
 def _columns_in(env: dict) -> dict:
@@ -106,8 +107,7 @@ def test_a_resume_on_another_platform_reuses_the_runs_and_says_so(tmp_path):
     assert "1 of these 2 runs were made on another platform" in " ".join(second.stderr.split())
     rows = _rows(tmp_path)
     assert rows["platform"].nunique() == 2
-    analyzed = subprocess.run([sys.executable, "-m", "rlns.analyze_cli", str(tmp_path / "default"), "--no-write"],
-                              capture_output=True, text=True, cwd=ROOT)  # fmt: skip
+    analyzed = call("rlns.analyze_cli", [tmp_path / "default", "--no-write"], cwd=ROOT)
     assert analyzed.returncode == 0, analyzed.stderr  # pooled, and said: not an error
     assert "pools runs of 2 platforms" in " ".join(analyzed.stderr.split())
     text = " ".join(analyzed.stdout.split())

@@ -3,9 +3,6 @@ RS-CMSA-ESII seeded with its answer; and the objective's Share that divides the 
 
 from __future__ import annotations
 
-import subprocess
-import sys
-
 import numpy as np
 import pytest
 
@@ -17,6 +14,7 @@ from rlns.errors import ConfigError
 from rlns.objective import Objective, Share
 from rlns.optimize import minimize
 from test_rs_cmsa import Basins
+from tests.inprocess import call
 
 
 def test_a_share_counts_into_the_run_and_ends_at_its_own_budget():
@@ -109,10 +107,10 @@ def test_bad_parameters_name_the_field(values, field):
 
 
 def test_a_run_without_an_evaluation_budget_exits_2_and_writes_nothing(tmp_path):
-    out = subprocess.run(
-        [sys.executable, "-m", "rlns.run_cli", "algorithm=relay", "problem=himmelblau", "budget.iterations=10",
-         "budget.evaluations=null", "budget.population=10", "seeds=1", "runner.workers=1", f"runner.results_dir={tmp_path / 'r'}"],
-        capture_output=True, text=True,
+    out = call(
+        "rlns.run_cli",
+        ["algorithm=relay", "problem=himmelblau", "budget.iterations=10", "budget.evaluations=null", "budget.population=10",
+         "seeds=1", "runner.workers=1", f"runner.results_dir={tmp_path / 'r'}"],
     )
     assert out.returncode == 2, out.stderr
     assert "budget.evaluations" in out.stderr and not (tmp_path / "r").exists()

@@ -4,9 +4,6 @@ cells shared by tables have one folder; a second reproduction resumes everything
 
 from __future__ import annotations
 
-import subprocess
-import sys
-
 import pandas as pd
 import pytest
 from hydra import compose, initialize_config_dir
@@ -21,6 +18,7 @@ from runners import paper, reproduce_runs
 from runners.paper import TableSpec, cell_hash, experiment_cells, scale_overrides
 from tests.conftest import ROOT
 from tests.test_sweeps import jobs
+from tests.inprocess import call
 
 ROW = ["cfg_hash", "seed", "found", "found_paper", "found_cec2013", "evaluations", "config", "final_X", "final_f", "history_best"]
 
@@ -75,11 +73,11 @@ def test_the_planner_writes_the_files_rlns_run_writes_and_resumes(tmp_path, monk
         executors._close_pool()
     assert (usage.cells, usage.runs, usage.reused) == (4, 8, 0)
     assert (again.cells, again.runs, again.reused) == (4, 0, 8)  # resumed: nothing run twice
-    cli = subprocess.run(
-        [sys.executable, "-m", "rlns.run_cli", "-m", "+experiment=table9", "experiment_name=tiny", *tiny,
-         f"problem={','.join(problems)}", "algorithm.t_q2=0.2,0.8", "runner.workers=1", "runner.progress=false",
-         f"runner.results_dir={tmp_path / 'cli' / 'results'}"],
-        capture_output=True, text=True, cwd=ROOT,
+    cli = call(
+        "rlns.run_cli",
+        ["-m", "+experiment=table9", "experiment_name=tiny", *tiny, f"problem={','.join(problems)}", "algorithm.t_q2=0.2,0.8",
+         "runner.workers=1", "runner.progress=false", f"runner.results_dir={tmp_path / 'cli' / 'results'}"],
+        cwd=ROOT,
     )
     assert cli.returncode == 0, cli.stderr
     ours, theirs = _rows(tmp_path / "planner" / "results" / "tiny"), _rows(tmp_path / "cli" / "results" / "tiny")

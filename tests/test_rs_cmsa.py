@@ -4,9 +4,6 @@ and bad parameters (docs/algorithms/rs_cmsa.md)."""
 
 from __future__ import annotations
 
-import subprocess
-import sys
-
 import numpy as np
 import pytest
 
@@ -20,6 +17,7 @@ from rlns.errors import ConfigError
 from rlns.objective import Objective
 from rlns.optimize import minimize
 from rlns.problems.base import Problem
+from tests.inprocess import call
 
 
 class Basins(Problem):
@@ -244,10 +242,10 @@ def test_bad_parameters_name_the_field(cls, values, field):
     ],
 )
 def test_bad_parameters_exit_2_naming_the_field_and_write_nothing(tmp_path, override, field):
-    out = subprocess.run(
-        [sys.executable, "-m", "rlns.run_cli", *override.split(), "problem=himmelblau", "budget.evaluations=500",
-         "budget.population=10", "seeds=1", "runner.workers=1", f"runner.results_dir={tmp_path / 'r'}"],
-        capture_output=True, text=True,
+    out = call(
+        "rlns.run_cli",
+        [*override.split(), "problem=himmelblau", "budget.evaluations=500", "budget.population=10", "seeds=1",
+         "runner.workers=1", f"runner.results_dir={tmp_path / 'r'}"],
     )
     assert out.returncode == 2, out.stderr
     assert field in out.stderr

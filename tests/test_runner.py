@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pyarrow as pa
@@ -15,6 +13,7 @@ from hydra import compose, initialize_config_dir
 import rlns.config  # noqa: F401  (registers run_schema, as rlns-run does before it composes)
 from rlns import analyze_cli as analyze
 from rlns.run_cli import CONF_DIR, run
+from tests.inprocess import call
 
 SMALL = ["algorithm=random_search", "problem=himmelblau", "budget.population=60", "budget.iterations=15", "runner.progress=false"]
 
@@ -93,10 +92,7 @@ def test_bad_values_exit_before_work(tmp_path, override, field, capsys):
 
 
 def test_cli_unknown_algorithm_lists_choices(tmp_path):
-    out = subprocess.run(
-        [sys.executable, "-m", "rlns.run_cli", "algorithm=nope", f"runner.results_dir={tmp_path}"],
-        capture_output=True, text=True,
-    )
+    out = call("rlns.run_cli", ["algorithm=nope", f"runner.results_dir={tmp_path}"])
     assert out.returncode != 0
     assert "Available options in 'algorithm'" in out.stderr and "random_search" in out.stderr
     assert not any(tmp_path.iterdir())

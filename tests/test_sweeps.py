@@ -8,9 +8,6 @@ them), and once end to end by the job folders a multirun leaves under ``.sweeps/
 
 from __future__ import annotations
 
-import subprocess
-import sys
-
 import pytest
 from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
 from hydra.core.override_parser.overrides_parser import OverridesParser
@@ -21,6 +18,7 @@ from rlns.cli import prepare
 from rlns.run_cli import override_keys
 
 from tests.conftest import ROOT
+from tests.inprocess import call
 
 
 def jobs(experiment: str, args: list[str]) -> list[list[str]]:
@@ -55,13 +53,13 @@ def test_an_unswept_algorithm_key_still_reaches_validation_as_set_or_add():
 
 
 def test_a_multirun_launches_one_job_per_distinct_run(tmp_path):
-    out = subprocess.run(
+    out = call(
+        "rlns.run_cli",
         [
-            sys.executable, "-m", "rlns.run_cli", "-m", "+experiment=table11", "algorithm=random_search",
-            "problem.pose_seed=range(2)", "budget.population=20", "budget.iterations=2", "runner.workers=1",
-            "runner.progress=false", f"runner.results_dir={tmp_path}",
+            "-m", "+experiment=table11", "algorithm=random_search", "problem.pose_seed=range(2)", "budget.population=20",
+            "budget.iterations=2", "runner.workers=1", "runner.progress=false", f"runner.results_dir={tmp_path}",
         ],
-        capture_output=True, text=True, cwd=ROOT,
+        cwd=ROOT,
     )
     assert out.returncode == 0, out.stderr
     assert sorted(p.name for p in (tmp_path / "paper" / ".sweeps").iterdir() if p.is_dir()) == ["0", "1"]  # was 60 jobs

@@ -9,6 +9,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from tests.reliability.helpers import rlns_run, run_files
+from tests.inprocess import call
 
 HIMMELBLAU_OPTIMA = "[[3,2],[-2.805118086952745,3.131312518250573],[-3.779310253377747,-3.283185991286170],[3.584428340330492,-1.848126526964404]]"
 SMALL = ["algorithm=cde", "budget.population=60", "budget.iterations=30", "seeds=2", "runner.workers=1"]
@@ -51,7 +52,8 @@ def test_a_function_in_a_file_runs_with_metrics_and_its_rows_record_the_target(t
 
 
 def test_a_module_target_vectorised_matches_the_scalar_file_target(tmp_path, user_file, monkeypatch):
-    monkeypatch.setenv("PYTHONPATH", str(user_file.parent))
+    monkeypatch.setenv("PYTHONPATH", str(user_file.parent))  # for the workers a run may start
+    monkeypatch.syspath_prepend(user_file.parent)  # for rlns-run, called in this process
     common = ["problem=function", "problem.bounds=[[-6,6],[-6,6]]", *SMALL]
     a = rlns_run(tmp_path / "a", *common, "problem.target=my_objective:himmelblau_all", "problem.vectorized=true")
     b = rlns_run(tmp_path / "b", *common, "problem.target=my_objective:himmelblau")
@@ -97,11 +99,9 @@ def test_the_data_fallback_warning_prints_once_per_run_as_one_line(tmp_path, mon
 
 def test_rlns_data_check_tells_a_complete_suite_from_an_incomplete_one(tmp_path, cec_data_dir, cec2013_data_dir):
     import shutil
-    import subprocess
-    import sys
 
     def check(path):
-        return subprocess.run([sys.executable, "-m", "rlns.data_cli", "check", str(path)], capture_output=True, text=True)
+        return call("rlns.data_cli", ["check", str(path)])
 
     for folder, suite, n in ((cec_data_dir, "cec2015", 10), (cec2013_data_dir, "cec2013", 20)):
         out = check(folder)
@@ -117,8 +117,6 @@ def test_rlns_data_check_tells_a_complete_suite_from_an_incomplete_one(tmp_path,
 
 
 def test_every_command_answers_help_and_rlns_run_lists_groups_and_parameters_with_defaults():
-    import subprocess
-    import sys
 
     from rlns import catalogue
     from rlns.params import describe
@@ -126,7 +124,7 @@ def test_every_command_answers_help_and_rlns_run_lists_groups_and_parameters_wit
     modules = {"rlns-run": "rlns.run_cli", "rlns-ik": "rlns.ik_cli", "rlns-analyze": "rlns.analyze_cli", "rlns-data": "rlns.data_cli"}
     texts = {}
     for command, module in modules.items():
-        out = subprocess.run([sys.executable, "-m", module, "--help"], capture_output=True, text=True)
+        out = call(module, ["--help"])
         assert out.returncode == 0 and "usage" in out.stdout.lower(), f"{command}: {out.stderr}"
         texts[command] = out.stdout
     text = texts["rlns-run"]

@@ -1,4 +1,7 @@
-"""Helpers for the reliability suite: run the real command-line tools in subprocesses."""
+"""Helpers for the reliability suite: run the command-line tools, ``rlns-run`` in this
+process (its ``main()``, tests/inprocess.py) unless the test needs a process of its own
+(``start_rlns_run``: signals; ``rlns_run(..., process=True)``: an environment numpy reads at
+import, the portable restart)."""
 
 from __future__ import annotations
 
@@ -8,6 +11,8 @@ import sys
 from pathlib import Path
 
 import pyarrow.parquet as pq
+
+from tests.inprocess import call
 
 RUN = [sys.executable, "-m", "rlns.run_cli"]
 ANALYZE = [sys.executable, "-m", "rlns.analyze_cli"]
@@ -19,10 +24,19 @@ def _args(results: Path, overrides: tuple[str, ...]) -> list[str]:
     return [*RUN, *flags, f"runner.results_dir={results}", "runner.progress=false", *rest]
 
 
-def rlns_run(results: Path, *overrides: str, **kw) -> subprocess.CompletedProcess:
+def rlns_run(results: Path, *overrides: str, process: bool = False, **kw) -> subprocess.CompletedProcess:
+    """``rlns-run`` with ``runner.results_dir=results`` and no progress bar; ``env`` and
+    ``cwd`` as for subprocess.run."""
     args = _args(results, overrides)
+    if not process:
+        return call("rlns.run_cli", args[3:], **kw)
     kw.setdefault("env", os.environ.copy())
     return subprocess.run(args, capture_output=True, text=True, **kw)
+
+
+def analyze(folder: Path, *flags: str, **kw) -> subprocess.CompletedProcess:
+    """``rlns-analyze folder`` in this process; ``env`` and ``cwd`` as for subprocess.run."""
+    return call("rlns.analyze_cli", [folder, *flags], **kw)
 
 
 def start_rlns_run(results: Path, *overrides: str) -> subprocess.Popen:

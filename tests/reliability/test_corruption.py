@@ -7,9 +7,8 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
-from tests.reliability.helpers import ANALYZE, rlns_run, run_files
+from tests.reliability.helpers import analyze, rlns_run, run_files
 
-import subprocess
 
 FAST = ["algorithm=random_search", "problem=himmelblau", "budget.population=40", "budget.iterations=3", "runner.workers=1"]
 
@@ -36,7 +35,7 @@ def test_damaged_file_reported_not_counted_not_overwritten(tmp_path, damage):
     assert str(victim) in rerun.stderr and "not overwritten" in rerun.stderr
     assert victim.read_bytes() == damaged_bytes
 
-    out = subprocess.run([*ANALYZE, str(results / "default")], capture_output=True, text=True)
+    out = analyze(results / "default")
     assert out.returncode == 1
     assert str(victim) in out.stderr
     # the damaged run is not counted; the title may wrap (a longer folder under pytest -n), centred lines padded

@@ -5,17 +5,16 @@ from __future__ import annotations
 
 import json
 import os
-import subprocess
 
 import pyarrow.parquet as pq
 
-from tests.reliability.helpers import _args, rows_by_seed, run_files
+from tests.reliability.helpers import rlns_run, rows_by_seed, run_files
 
 CELL = ["algorithm=pso", "problem=cec2015_f2", "seeds=2", "budget.population=100", "budget.iterations=30", "runner.workers=1"]
 
 
 def _run(results, env):
-    return subprocess.run(_args(results, tuple(CELL)), capture_output=True, text=True, env=env)
+    return rlns_run(results, *CELL, env=env)
 
 
 def test_configuring_the_data_after_a_fallback_run_gives_official_rows(tmp_path, cec_data_dir):

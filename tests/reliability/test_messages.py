@@ -13,6 +13,7 @@ import time
 import pytest
 
 from tests.reliability.helpers import _args, rlns_run, run_files
+from tests.inprocess import call
 
 FAST = ["budget.population=50", "budget.iterations=2", "seeds=1", "runner.workers=1"]
 IK = [sys.executable, "-m", "rlns.ik_cli"]
@@ -68,7 +69,7 @@ def test_a_sweep_over_a_parameter_still_runs(tmp_path):
     ],
 )
 def test_rlns_ik_never_ignores_an_unknown_key(tmp_path, overrides, words):
-    out = subprocess.run([*IK, "pose_seed=0", "population=50", "iterations=2", *overrides], capture_output=True, text=True, cwd=tmp_path)
+    out = call("rlns.ik_cli", ["pose_seed=0", "population=50", "iterations=2", *overrides], cwd=tmp_path)
     assert_bad_input(out, None, *words)
 
 

@@ -12,7 +12,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from tests.conftest import require_extra
-from tests.reliability.helpers import ANALYZE, rlns_run, run_files
+from tests.reliability.helpers import analyze, rlns_run, run_files
 
 SMALL = ["problem=himmelblau", "budget.population=20", "budget.iterations=3", "seeds=2", "runner.workers=1"]
 ONE_LINERS = {
@@ -39,7 +39,7 @@ def test_one_liners_read_the_experiment_folder(tmp_path):
     for algorithm in ("pso", "random_search"):
         out = rlns_run(results, f"algorithm={algorithm}", *SMALL, cwd=tmp_path)
         assert out.returncode == 0, out.stderr
-    assert subprocess.run([*ANALYZE, str(results / "default")], capture_output=True).returncode == 0
+    assert analyze(results / "default").returncode == 0
     expected = sorted(
         [str(r["problem"]), str(r["algorithm"]), r["cfg_hash"], r["seed"]]
         for r in (pq.read_table(p).to_pylist()[0] for p in run_files(results / "default"))
@@ -67,5 +67,5 @@ def test_files_of_the_previous_layout_stay_readable(tmp_path):
     out = rlns_run(results, "algorithm=pso", *SMALL, cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     assert {p: p.read_bytes() for p in run_files(results)} == before
-    out = subprocess.run([*ANALYZE, str(results / "default")], capture_output=True, text=True)
+    out = analyze(results / "default")
     assert out.returncode == 0 and "PSO" in out.stdout, out.stderr

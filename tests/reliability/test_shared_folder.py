@@ -5,11 +5,10 @@ from __future__ import annotations
 
 import os
 import stat
-import subprocess
 
 import pytest
 
-from tests.reliability.helpers import ANALYZE, _args, run_files
+from tests.reliability.helpers import analyze, rlns_run, run_files
 
 SMALL = ["algorithm=random_search", "problem=himmelblau", "budget.population=20", "budget.iterations=2", "seeds=2", "runner.workers=1"]
 
@@ -22,15 +21,19 @@ def mode(path) -> int:
 def test_written_files_honour_the_umask(tmp_path, umask, expected):
     results = tmp_path / "results"
 
-    def under_umask(args):
-        return subprocess.run(args, capture_output=True, text=True, cwd=tmp_path, preexec_fn=lambda: os.umask(umask))
+    def under_umask(command, *args):
+        old = os.umask(umask)
+        try:
+            return command(*args, cwd=tmp_path)
+        finally:
+            os.umask(old)
 
-    out = under_umask(_args(results, tuple(SMALL)))
+    out = under_umask(rlns_run, results, *SMALL)
     assert out.returncode == 0, out.stderr
     files = run_files(results)
     assert len(files) == 2
     assert {oct(mode(p)) for p in files} == {oct(expected)}
-    out = under_umask([*ANALYZE, str(results / "default")])
+    out = under_umask(analyze, results / "default")
     assert out.returncode == 0, out.stderr
     summaries = sorted(results.glob("default.summary.*"))
     assert [p.name for p in summaries] == ["default.summary.csv", "default.summary.md"]

@@ -13,14 +13,15 @@ import subprocess
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from tests.reliability.helpers import ANALYZE, rlns_run, run_files
+from tests.reliability import helpers
+from tests.reliability.helpers import rlns_run, run_files
 
 FAST = ["budget.population=50", "budget.iterations=3", "seeds=2", "runner.workers=1"]
 
 
 def analyze(folder) -> subprocess.CompletedProcess:
     env = {**os.environ, "COLUMNS": "400"}  # a wide terminal: labels are not wrapped
-    return subprocess.run([*ANALYZE, str(folder)], capture_output=True, text=True, env=env)
+    return helpers.analyze(folder, env=env)
 
 
 def summary_rows(folder) -> list[dict]:
