@@ -53,7 +53,8 @@ def ray_head(tmp_path_factory):
 def test_ray_sweep_matches_local_pool(tmp_path, ray_head):
     common = ["problem=himmelblau", "budget.population=80", "budget.iterations=20", "seeds=4"]
     for algorithm in ["pso", "eo"]:
-        out = rlns_run(tmp_path / "ray", *common, f"algorithm={algorithm}", "runner=ray", f"runner.address={ray_head}")
+        # a process of its own: a Ray driver in the test process would outlive the head (ray stop)
+        out = rlns_run(tmp_path / "ray", *common, f"algorithm={algorithm}", "runner=ray", f"runner.address={ray_head}", process=True)
         assert out.returncode == 0, out.stderr
         assert rlns_run(tmp_path / "pool", *common, f"algorithm={algorithm}", "runner.workers=2").returncode == 0
     by_ray = {(p.relative_to(tmp_path / "ray")): p for p in run_files(tmp_path / "ray")}
