@@ -67,6 +67,12 @@ def _own(group: str, name: str) -> dict:
     return node
 
 
+def own_node(group: str, name: str) -> dict:
+    """The entry's own values (its ``conf/<group>/<name>.yaml``, a plug-in's file or entry
+    point), before any composition."""
+    return _own(group, name)
+
+
 def target(group: str, name: str) -> str:
     """The ``_target_`` of an entry; an entry without one inherits it from the entry of the
     same group its defaults list names first (``ur5_ik`` from ``puma560_ik``)."""

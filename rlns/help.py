@@ -140,7 +140,9 @@ def make_run_help(conf_dir: Path, overrides: list[str]) -> str:
             out += textwrap.wrap(line, WIDTH - 2, initial_indent="  ", subsequent_indent="      ")
             continue
         try:  # the entry alone, as a run config composes it (tests/test_config.py), not a whole run config
-            node = catalogue.composed("algorithm", name, plugins.config_dirs(strict=False))
+            node = catalogue.own_node("algorithm", name)  # its file over its target's defaults (resolve) ...
+            if "defaults" in node or "${" in repr(node):  # ... unless Hydra has more to compose (0.6 s an entry)
+                node = catalogue.composed("algorithm", name, plugins.config_dirs(strict=False))
             cfg = catalogue.resolve(node, "algorithm")  # a plug-in's defaults are filled in here
             cls = catalogue.locate(cfg["_target_"], "algorithm._target_")
             cls = cls.target_class(cfg) if hasattr(cls, "target_class") else cls  # algorithm=custom

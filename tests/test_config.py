@@ -212,3 +212,12 @@ def test_registering_the_catalogue_imports_no_entry_and_composing_imports_only_t
     assert "'rlns.algorithms.cde'" in after and "'rlns.problems.toy'" in after
     assert "rlns.algorithms.ssa'" not in after and "rlns.problems.cec2013'" not in after and "rlns.problems.ik" not in after
     assert values.split() == ["0.9", "rlns.problems.toy.make_himmelblau"]
+
+
+def test_an_algorithms_own_file_over_its_targets_defaults_is_its_composed_entry():
+    # what rlns-run --help reads without composing (rlns.help): equal, in the same order
+    for name in catalogue.names("algorithm"):
+        node = catalogue.own_node("algorithm", name)
+        assert "defaults" not in node and "${" not in repr(node), name
+        plain, composed = catalogue.resolve(node, "algorithm"), catalogue.resolve(catalogue.entry("algorithm", name), "algorithm")
+        assert list(plain.items()) == list(composed.items()), name
