@@ -88,8 +88,8 @@ def test_operators_import_nothing_from_the_algorithms():
 ISOLATED_IMPORTS = """
 import importlib, os, sys, traceback
 import matplotlib; matplotlib.use("Agg")
-for heavy in ("numpy", "scipy.spatial", "pandas", "pyarrow.parquet", "pyarrow.dataset", "hydra", "omegaconf",
-              "rich.console", "rich.progress", "matplotlib.pyplot", "pinocchio", "yaml"):
+for heavy in ("numpy", "scipy.spatial", "scipy.optimize", "scipy.stats", "numba", "pandas", "pyarrow.parquet",
+              "pyarrow.dataset", "hydra", "omegaconf", "rich.console", "rich.progress", "matplotlib.pyplot", "pinocchio", "yaml"):
     importlib.import_module(heavy)
 assert not [m for m in sys.modules if m.split(".")[0] in ("rlns", "runners")]
 failed = 0

@@ -192,6 +192,7 @@ def test_esii_restart_end_archives_a_new_basin_with_the_default_distance():
 # --- seeded runs ------------------------------------------------------------------------
 
 
+@pytest.mark.slow  # a whole MaxFEs search (200 000 evaluations), 30-100 s on a loaded machine
 @pytest.mark.parametrize("cls", [RSCMSAESII, RSCMSA])
 def test_seeded_run_finds_all_18_optima_of_cec2013_f6(cec2013_data_dir, cls):
     from rlns.metrics import cec2013_count
