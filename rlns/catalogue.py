@@ -8,9 +8,9 @@ differ from that target's defaults (e.g. ``paper_id: 4``). The defaults live onc
 - a problem factory's ``Params`` dataclass when it has one (the IK factory), else its
   keyword defaults (``rlns.problems.cec2015.make(paper_id, instance="official", ...)``).
 
-:func:`register` stores, for every entry, a node ``params/<group>/<name>`` with its
-target's defaults in Hydra's ConfigStore; ``conf/config.yaml`` merges it under the
-selected entry, so a composed config lists every parameter (``rlns-run --cfg job``) and
+:func:`register` gives Hydra's ConfigStore, for every entry, a node ``params/<group>/<name>``
+with its target's defaults (made when Hydra first looks it up: a run imports the modules of
+its own entries only); ``conf/config.yaml`` merges it under the selected entry, so a composed config lists every parameter (``rlns-run --cfg job``) and
 any of them can be overridden as ``algorithm.<key>=...``. :func:`build` turns a composed
 config into the algorithm and the problem (the one place that instantiates them, for
 ``rlns-run``, its workers and ``rlns-ik``); :func:`get_algorithm` / :func:`get_problem`

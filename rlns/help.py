@@ -5,8 +5,9 @@ The defaults are those the configs compose to (an entry's ``_target_`` defaults,
 of the parameter dataclasses (``param(default, check, doc)``, :func:`rlns.params.describe`),
 so the help cannot drift from what a run uses.
 
-Listing every algorithm's parameters imports every algorithm (numpy, scipy, numba: about
-1.5 s of CPU); the text is therefore kept in the user's cache folder
+Listing every algorithm's parameters imports every algorithm (numpy, scipy.spatial; no
+problem module: about 0.7 s of CPU with an empty cache, each entry read as its file over its
+target's defaults, Hydra composing only an entry with a defaults list); the text is kept in the user's cache folder
 (``$XDG_CACHE_HOME/rlns``, else ``~/.cache/rlns``), keyed by the size and time of every file
 under ``rlns/`` and ``conf/`` and by the arguments, so a later ``--help`` answers at once
 and a changed file makes it anew.

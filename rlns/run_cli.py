@@ -107,8 +107,8 @@ CONF_DIR = str(_CONF_PATH)  # a folder, for Hydra's compose API (tests, reproduc
 
 
 def _app() -> None:
-    """The Hydra app (made on call: importing rlns.config registers the schema and every
-    entry's defaults, which imports the algorithms)."""
+    """The Hydra app (made on call: importing rlns.config registers the schema, Hydra and
+    OmegaConf; the chosen entries' modules are imported as the config is composed)."""
     import hydra
 
     import rlns.config  # noqa: F401  (the schema in Hydra's ConfigStore)
