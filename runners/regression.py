@@ -40,7 +40,7 @@ from rlns import catalogue, metrics
 from rlns.config.validation import validate
 from rlns.optimize import minimize
 from rlns.run.platform import platform_columns
-from rlns.cli.analyze import write_atomic
+from rlns.run.results import write_atomic
 from rlns.conf import CONF_DIR
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -39,7 +39,7 @@ from rlns.run.platform import exec_portable, portable_requested
 from rlns.report.platform import COLUMNS as PLATFORM_COLUMNS
 from rlns.run.exit_codes import EXIT_INTERRUPTED
 from rlns.report.platform import describe_platforms, platform_mixes
-from rlns.cli.analyze import write_atomic
+from rlns.run.results import write_atomic
 from runners.figures import make_figures
 from runners import reproduce_runs
 from runners.paper import IK_COLUMNS, SCALES, TABLES, TableSpec, cell_hash, scale_overrides
