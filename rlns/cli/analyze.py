@@ -80,8 +80,8 @@ def main(argv: list[str] | None = None) -> int:
     # imported once the arguments are read, so that --help and a usage error answer at once (no pandas, pyarrow)
     from rlns.report.analysis import CELL, code_versions, describe_instances, instance_conflicts, load_runs, paper_layout, summarize_cells
     from rlns.report.platform import describe_platforms, platform_mixes
-    from rlns.results import write_atomic
     from rlns.report.tables import frame_table, to_markdown
+    from rlns.run.results import write_atomic
 
     console, err = Console(), Console(stderr=True)
     if not args.folder.is_dir():
@@ -125,8 +125,9 @@ def _figures(folder: Path, summary) -> list[Path]:
     """Draw the figures of ``folder``'s runs beside it, each row under its table label."""
     import pandas as pd
 
-    from rlns.report.analysis import LEVELS
+    from rlns.report.analysis import CELL, LEVELS, load_runs
     from rlns.report.figures import figure_files
+    from rlns.run.results import write_atomic
 
     columns = [*CELL, "seed", "n_global", "found", "evaluations", *(f"cec2013_found_{lv}" for lv in LEVELS), "history_best", "history_found"]
     runs, _ = load_runs(folder, columns)
