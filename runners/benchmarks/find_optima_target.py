@@ -1,8 +1,9 @@
 """Issue 21's target for ``rlns.find_optima``: with default settings, every run either
 finds >= 95 % of the known minima or does not report success.
 
-The set: 16 functions with known minima, 1-D to 10-D, 1 to 216 of them (the ones
-``keep="all"`` must report include local minima), each run on ``SEEDS`` seeds with
+The set: 26 functions with known minima, 1-D to 10-D, 1 to 216 of them (the ones
+``keep="all"`` must report include local minima; issue 38 added the last ten, rugged
+functions with a single global minimum, and a 3-D sphere), each run on ``SEEDS`` seeds with
 ``find_optima``'s defaults (budget, radius, algorithm, accuracy); only the function's
 form differs (``vectorized=True``, which gives the same answer as a scalar ``fun``, see
 tests/test_find_optima.py). A known minimum is *found* when a reported point lies within
@@ -15,7 +16,12 @@ docs/find_optima.md (between the markers; about 8 min CPU, most of it the 10-D c
 table of another algorithm on the ``keep="global"`` cases (the docs are left alone), its
 success column what the rules would claim (:func:`claims`), the measurement that extends them.
 The known minima are exact (analytic), found by L-BFGS-B from a grid of starts
-(``_grid_minima``), or combined from 1-D ones (separable functions, Shubert's product).
+(``_grid_minima``), combined from 1-D ones (separable functions, Shubert's product), or the
+literature's, checked when the set is built (``_checked_minimum``).
+
+Griewank runs on [-50, 50]^5, not the usual [-600, 600]^5: there its bowl (0 to 450) dwarfs
+the cosines' product (amplitude 1), so the search sees a sphere until its last 0.2 % of
+value; on [-50, 50]^5 the bowl spans 0 to 3.1 and the local minima are of comparable depth.
 """
 
 from __future__ import annotations
@@ -30,6 +36,7 @@ from pathlib import Path
 
 import numpy as np
 import scipy.optimize
+import scipy.stats
 
 SEEDS = range(10)
 TARGET = 0.95
@@ -130,10 +137,84 @@ def _two_wells(X):
     return (X[:, 0] ** 2 - 1) ** 2 + np.sum(X[:, 1:] ** 2, axis=1)
 
 
+def _sphere(X):
+    return np.sum((X - SPHERE_CENTRE) ** 2, axis=1)
+
+
+def _schwefel(X):
+    return 418.9829 * X.shape[1] - np.sum(X * np.sin(np.sqrt(np.abs(X))), axis=1)
+
+
+def _levy(X):
+    w = 1 + (X - 1) / 4
+    inner = np.sum((w[:, :-1] - 1) ** 2 * (1 + 10 * np.sin(np.pi * w[:, :-1] + 1) ** 2), axis=1)
+    last = (w[:, -1] - 1) ** 2 * (1 + np.sin(2 * np.pi * w[:, -1]) ** 2)
+    return np.sin(np.pi * w[:, 0]) ** 2 + inner + last
+
+
+def _ackley(X):
+    return (-20 * np.exp(-0.2 * np.sqrt(np.mean(X**2, axis=1))) - np.exp(np.mean(np.cos(2 * np.pi * X), axis=1))
+            + 20 + np.e)
+
+
+def _griewank(X):
+    return 1 + np.sum(X**2, axis=1) / 4000 - np.prod(np.cos(X / np.sqrt(np.arange(1, X.shape[1] + 1))), axis=1)
+
+
+def _styblinski_tang(X):
+    return 0.5 * np.sum(X**4 - 16 * X**2 + 5 * X, axis=1)
+
+
+def _michalewicz(X):
+    i = np.arange(1, X.shape[1] + 1)
+    return -np.sum(np.sin(X) * np.sin(i * X**2 / np.pi) ** 20, axis=1)  # m = 10
+
+
+SPHERE_CENTRE = np.array([1.0, -2.0, 0.5])  # off the box's centre: no search gains from starting there
+
+
+def _checked_minimum(fun, bounds, literature, value, x_tol: float, f_tol: float, separable: bool) -> np.ndarray:
+    """The global minimum of ``fun`` (1, d), checked against the literature's point and value.
+
+    ``separable`` (a sum of one function per coordinate): each coordinate's global minimum on
+    a 100 001-point grid (the other coordinates held at the literature's point), refined by
+    Brent's method within a grid step; L-BFGS-B from the literature's point must end within
+    ``x_tol`` of it and no lower, and it must lie within ``x_tol`` and ``f_tol`` of the
+    literature. Otherwise (Levy, Ackley, Griewank: sums of non-negative terms, 0 at the
+    point) the point itself must give 0. Either way no point of 4096 Sobol points may be
+    lower. Raises RuntimeError when a check fails (a wrong formula or literature value), so
+    no table is measured against it."""
+    lower, upper = np.array(bounds, dtype=float).T
+    point = np.array(literature, dtype=float)
+    if separable:
+        for i in range(len(point)):
+            grid = np.tile(point, (100_001, 1))
+            grid[:, i] = np.linspace(lower[i], upper[i], 100_001)
+            at, step = grid[np.argmin(fun(grid)), i], (upper[i] - lower[i]) / 100_000
+
+            def along(t, i=i):
+                x = point.copy()
+                x[i] = t
+                return float(fun(x[None, :])[0])
+
+            point[i] = scipy.optimize.minimize_scalar(along, bounds=(max(at - step, lower[i]), min(at + step, upper[i])),
+                                                      method="bounded", options={"xatol": 1e-12}).x
+        descent = scipy.optimize.minimize(lambda x: float(fun(x[None, :])[0]), np.array(literature, dtype=float),
+                                          method="L-BFGS-B", bounds=list(zip(lower, upper)), options={"gtol": 1e-12})
+        if np.abs(descent.x - point).max() > x_tol or descent.fun < float(fun(point[None, :])[0]) - 1e-12:
+            raise RuntimeError(f"{fun.__name__}: L-BFGS-B from the literature ({descent.x}) misses the grid's {point}")
+    best = float(fun(point[None, :])[0])
+    sobol = lower + (upper - lower) * scipy.stats.qmc.Sobol(len(point), seed=0).random(4096)
+    if np.abs(point - literature).max() > x_tol or abs(best - value) > f_tol or fun(sobol).min() < best:
+        raise RuntimeError(f"{fun.__name__}: minimum {point} of value {best} is not the literature's {literature}, {value}")
+    return point[None, :]
+
+
 def cases() -> list[Case]:
     from rlns.problems.toy import _HIMMELBLAU_OPTIMA
 
     vincent = np.exp((np.pi / 2 + 2 * np.pi * np.arange(-2, 4)) / 10)  # sin(10 log x) = 1
+    michalewicz_5 = [2.202906, 1.570796, 1.284992, 1.923058, 1.720470]
     return [
         Case("equal wells 1-D", _equal_wells, [(0, 1)], np.array([[0.1], [0.3], [0.5], [0.7], [0.9]])),
         Case("Vincent 1-D", _vincent, [(0.25, 10)], vincent[:, None]),
@@ -151,6 +232,18 @@ def cases() -> list[Case]:
         Case("Rastrigin 1-D, keep=all", _rastrigin, [(-5.12, 5.12)], _grid_minima(_rastrigin, [(-5.12, 5.12)], 41, False), "all"),
         Case("Rastrigin 2-D, keep=all", _rastrigin, [(-5.12, 5.12)] * 2, _product(_grid_minima(_rastrigin, [(-5.12, 5.12)], 41, False)[:, 0], 2), "all"),
         Case("two wells 10-D", _two_wells, [(-2, 2)] * 10, np.array([[-1.0] + [0.0] * 9, [1.0] + [0.0] * 9])),
+        # single global minimum, rugged (issue 38): success must not be claimed on a local one
+        Case("sphere 3-D", _sphere, [(-5, 5)] * 3, _checked_minimum(_sphere, [(-5, 5)] * 3, SPHERE_CENTRE, 0, 1e-6, 1e-12, True)),
+        Case("Rastrigin 5-D", _rastrigin, [(-5.12, 5.12)] * 5, _checked_minimum(_rastrigin, [(-5.12, 5.12)] * 5, [0] * 5, 0, 1e-6, 1e-12, True)),
+        Case("Schwefel 2-D", _schwefel, [(-500, 500)] * 2, _checked_minimum(_schwefel, [(-500, 500)] * 2, [420.9687] * 2, 0, 1e-4, 1e-4, True)),
+        Case("Schwefel 5-D", _schwefel, [(-500, 500)] * 5, _checked_minimum(_schwefel, [(-500, 500)] * 5, [420.9687] * 5, 0, 1e-4, 1e-4, True)),
+        Case("Levy 5-D", _levy, [(-10, 10)] * 5, _checked_minimum(_levy, [(-10, 10)] * 5, [1] * 5, 0, 0, 1e-12, False)),
+        Case("Ackley 5-D", _ackley, [(-32.768, 32.768)] * 5, _checked_minimum(_ackley, [(-32.768, 32.768)] * 5, [0] * 5, 0, 0, 1e-12, False)),
+        Case("Griewank 5-D", _griewank, [(-50, 50)] * 5, _checked_minimum(_griewank, [(-50, 50)] * 5, [0] * 5, 0, 0, 1e-12, False)),
+        Case("Styblinski-Tang 4-D", _styblinski_tang, [(-5, 5)] * 4,
+             _checked_minimum(_styblinski_tang, [(-5, 5)] * 4, [-2.903534] * 4, -39.16617 * 4, 1e-6, 1e-4, True)),
+        Case("Michalewicz 2-D", _michalewicz, [(0, np.pi)] * 2, _checked_minimum(_michalewicz, [(0, np.pi)] * 2, [2.20, 1.57], -1.8013, 5e-3, 1e-4, True)),
+        Case("Michalewicz 5-D", _michalewicz, [(0, np.pi)] * 5, _checked_minimum(_michalewicz, [(0, np.pi)] * 5, michalewicz_5, -4.687658, 1e-5, 1e-6, True)),
     ]
 
 
