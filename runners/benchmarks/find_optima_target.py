@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import dataclasses
 import itertools
-import re
 import sys
 import time
 from collections.abc import Callable
@@ -37,6 +36,8 @@ from pathlib import Path
 import numpy as np
 import scipy.optimize
 import scipy.stats
+
+from runners.benchmarks import replace_block
 
 SEEDS = range(10)
 TARGET = 0.95
@@ -322,12 +323,7 @@ def main(argv: list[str]) -> None:
     text = table(results)
     print(text)
     if not wanted and algorithm is None:
-        doc = DOC.read_text()
-        block = f"{BEGIN}\n{text}\n{END}"
-        new = re.sub(re.escape(BEGIN) + ".*?" + re.escape(END), lambda _: block, doc, flags=re.S)
-        tmp = DOC.with_suffix(".md.tmp")
-        tmp.write_text(new)
-        tmp.replace(DOC)
+        replace_block(DOC, BEGIN, END, text)
 
 
 if __name__ == "__main__":
