@@ -1,7 +1,8 @@
 """``rlns.find_optima`` side by side with what a user would pick instead (issue 38, item 3).
 
-On the same functions (the :class:`~runners.benchmarks.find_optima_target.Case` objects of
-issue 21's target, 2-D to 5-D, plus double wells 4-D and equal wells 2-D), in one process:
+On the same ten functions with several known minima (the
+:class:`~runners.benchmarks.find_optima_target.Case` objects of issue 21's target, 2-D to
+5-D, plus double wells 4-D and equal wells 2-D), in one process:
 
 - ``find_optima``: default settings (``vectorized=True``, ``seed``);
 - ``scipy.optimize.shgo``: ``sampling_method="sobol"`` (its docs' advice for many minima),
@@ -11,12 +12,19 @@ issue 21's target, 2-D to 5-D, plus double wells 4-D and equal wells 2-D), in on
   Sobol sequence (``seed``), one after another, stopped when it has spent find_optima's
   evaluations (the descent under way then is dropped);
 - ``find_optima`` again with ``max_evaluations`` = shgo's count (``-`` when that is below
-  what find_optima accepts: it raises ConfigError).
+  what find_optima accepts: it raises ConfigError; ``hung`` when it had not returned
+  after ``HANG_SECONDS`` of wall time, see :func:`run_find_optima`).
+
+No 6-D function: shgo (``n=256 * 6``, ``iters=3``, sobol) on 4 coupled wells in 6-D had
+not returned after 3 min 54 s of CPU (the machine loaded), against 54 s for the 5-D
+double wells. The single-global functions of the target are left to its own table.
 
 Every evaluation is counted by :class:`Counted` (one point one evaluation, gradients
 included). A method's *reported global points* are its minima within find_optima's
 threshold (``res.threshold`` of the default run of that seed: ``1e-4`` x the value spread)
-of its own best; for find_optima, the points it marks ``is_global``. *found* counts the
+of its own best, find_optima's too (``res.fun <= res.fun[0] + res.threshold``: its
+``is_global`` marks them only once the best value is confirmed, and the peers confirm
+nothing; the table gives find_optima's ``success`` beside). *found* counts the
 known minima matched by a reported global point, by :func:`find_optima_target.found`
 (within a quarter of the least spacing of the known minima, at most 0.025 x the box
 diagonal, and within 1e-4 of the minimum's value); *false* counts reported global points
@@ -39,6 +47,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
 import time
 from types import SimpleNamespace
@@ -52,15 +61,19 @@ from runners.benchmarks import replace_block
 
 MERGE_SHARE = 1e-3  # multistart endpoints closer than this x the box diagonal are one point
 SOBOL_POINTS = 2**14  # multistart starts drawn (more than any budget here uses)
-QUICK = ("Himmelblau", "double wells 3-D", "Michalewicz 2-D")
+QUICK = ("Himmelblau", "double wells 3-D")
+HANG_SECONDS = 60  # find_optima at a small budget can loop without evaluating (see run_find_optima)
 BEGIN, END = "<!-- peers table: begin -->", "<!-- peers table: end -->"
 NAMES = ("Himmelblau", "six-hump camel back", "Branin", "narrow + wide basins", "Shubert 2-D", "Vincent 2-D",
-         "equal wells 2-D", "double wells 3-D", "double wells 4-D", "double wells 5-D", "sphere 3-D", "Michalewicz 2-D", "Schwefel 2-D",
-         "Styblinski-Tang 4-D", "Rastrigin 5-D", "Michalewicz 5-D", "Levy 5-D")
+         "equal wells 2-D", "double wells 3-D", "double wells 4-D", "double wells 5-D")
 
 
 class Budget(Exception):
     """Raised by :class:`Counted` when its limit is reached."""
+
+
+class Hung(Exception):
+    """Raised by the alarm of :func:`run_find_optima`."""
 
 
 class Counted:
@@ -132,20 +145,34 @@ def timed(fn):
     return out, time.perf_counter() - wall, time.process_time() - cpu
 
 
-def run_find_optima(case: target.Case, seed: int, max_evaluations=None) -> dict | None:
-    """find_optima's row; None when ``max_evaluations`` is below what it accepts."""
+def run_find_optima(case: target.Case, seed: int, max_evaluations=None) -> dict | str:
+    """find_optima's row; ``"-"`` when ``max_evaluations`` is below what it accepts,
+    ``"hung"`` when it has not returned after ``HANG_SECONDS`` (main's 99bb034 loops for
+    ever in :func:`rlns.find_search.search` when the algorithm, given a few dozen
+    evaluations, spends none and says it has finished: Vincent 2-D, seed 0, 2 000)."""
     from rlns import find_optima
     from rlns.errors import ConfigError
 
+    def alarm(*_):
+        raise Hung
+
     counted = Counted(case.fun)
+    previous = signal.signal(signal.SIGALRM, alarm)
+    signal.alarm(HANG_SECONDS)
     try:
         res, wall, cpu = timed(lambda: find_optima(counted.many, case.bounds, vectorized=True, seed=seed,
                                                    max_evaluations=max_evaluations))
     except ConfigError as err:
         if err.field != "max_evaluations":
             raise
-        return None
-    found, false = judged(case, res.x[res.is_global], res.fun[res.is_global])
+        return "-"
+    except Hung:
+        return "hung"
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+    within = res.fun <= res.fun[0] + res.threshold if len(res.fun) else np.zeros(0, dtype=bool)
+    found, false = judged(case, res.x[within], res.fun[within])
     return {"found": found, "false": false, "nfev": counted.nfev, "wall": wall, "cpu": cpu, "success": bool(res.success),
             "threshold": float(res.threshold)}
 
@@ -186,6 +213,8 @@ def measure(case: target.Case, seeds, shgo: dict | None = None) -> list[dict]:
     rows = []
     for seed in seeds:
         fo = run_find_optima(case, seed)
+        if isinstance(fo, str):
+            raise RuntimeError(f"{case.name}, seed {seed}: find_optima {fo} at its default budget")
         ms = run_multistart(case, seed, fo["nfev"])
         peers = {}
         for name, raw in (("shgo", shgo), ("ms", ms)):
@@ -209,8 +238,9 @@ def _cell(rows, key: str) -> str:
 
 def _at_shgo(rows) -> str:
     r = [row["fo_at_shgo"] for row in rows]
-    if any(x is None for x in r):
-        return "-"
+    failed = sorted({x for x in r if isinstance(x, str)})
+    if failed:
+        return " / ".join(failed)
     return (f"{_span([x['found'] for x in r])} in {np.mean([x['nfev'] for x in r]):,.0f} "
             f"(success {sum(x['success'] for x in r)}/{len(r)}, false {sum(x['false'] for x in r)})")
 
@@ -232,7 +262,7 @@ def verdict(results: dict) -> str:
     minima as the multistart (at the same count) and, at shgo's count, as shgo."""
     behind = {"shgo": [], "multistart": []}
     for case, rows in results.values():
-        if any(r["fo_at_shgo"] is None or r["fo_at_shgo"]["found"] < r["shgo"]["found"] for r in rows):
+        if any(isinstance(r["fo_at_shgo"], str) or r["fo_at_shgo"]["found"] < r["shgo"]["found"] for r in rows):
             behind["shgo"].append(case.name)
         if any(r["fo"]["found"] < r["ms"]["found"] for r in rows):
             behind["multistart"].append(case.name)
