@@ -3,6 +3,8 @@ behind its table, on Himmelblau (four known minima). No timing is asserted here.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -63,3 +65,38 @@ def test_replace_block_rewrites_only_between_the_markers(tmp_path):
     with pytest.raises(SystemExit, match="markers"):
         replace_block(doc, peers.BEGIN, peers.END, "x")
     assert doc.read_text() == "no markers\n"
+
+
+def _row(fo, shgo, ms, at_shgo):
+    side = lambda found: {"found": found, "false": 0, "nfev": 100, "wall": 0.1, "cpu": 0.1}
+    at = at_shgo if isinstance(at_shgo, str) else {**side(at_shgo), "success": False}
+    return {"fo": {**side(fo), "success": True}, "shgo": side(shgo), "ms": side(ms), "fo_at_shgo": at}
+
+
+def test_verdict_needs_every_seed_at_least_level_with_each_peer():
+    rows = {
+        "level": [_row(4, 4, 4, 4), _row(4, 4, 4, 4)],
+        "one seed behind shgo": [_row(4, 4, 4, 4), _row(4, 4, 4, 3)],
+        "behind the multistart": [_row(3, 2, 4, 2)],
+        "refused at shgo's count": [_row(4, 1, 1, "-")],
+        "hung at shgo's count": [_row(4, 1, 1, "hung")],
+    }
+    results = {name: (dataclasses.replace(HIMMELBLAU, name=name), r) for name, r in rows.items()}
+    text = peers.verdict(results)
+    assert text.startswith("find_optima finds at least as many known minima as both peers at no more evaluations on 1 of 5")
+    assert "behind shgo (at shgo's count): one seed behind shgo, refused at shgo's count, hung at shgo's count;" in text
+    assert text.endswith("behind the multistart: behind the multistart.")
+
+
+def test_table_cells_give_spans_means_and_summed_false_points():
+    rows = [_row(2, 4, 3, 1), _row(4, 4, 3, 2)]
+    rows[1]["fo"].update(nfev=300, false=2)
+    rows[1]["fo_at_shgo"]["success"] = True
+    line = peers.table({"x": (HIMMELBLAU, rows)}).splitlines()[2]
+    assert line.startswith("| Himmelblau | 2 | 4 | 2-4 | 200 | 0.10 / 0.10 | 2 | 2/2 | 4 | 100 |")
+    assert line.endswith("| 1-2 in 100 (success 1/2, false 0) |")
+    assert peers._at_shgo([_row(4, 4, 4, "-"), _row(4, 4, 4, "hung")]) == "- / hung"
+
+
+def test_find_optima_below_its_least_budget_is_a_dash():
+    assert peers.run_find_optima(HIMMELBLAU, seed=0, max_evaluations=10) == "-"
