@@ -79,12 +79,11 @@ def test_verdict_needs_every_seed_at_least_level_with_each_peer():
         "one seed behind shgo": [_row(4, 4, 4, 4), _row(4, 4, 4, 3)],
         "behind the multistart": [_row(3, 2, 4, 2)],
         "refused at shgo's count": [_row(4, 1, 1, "-")],
-        "hung at shgo's count": [_row(4, 1, 1, "hung")],
     }
     results = {name: (dataclasses.replace(HIMMELBLAU, name=name), r) for name, r in rows.items()}
     text = peers.verdict(results)
-    assert text.startswith("find_optima finds at least as many known minima as both peers at no more evaluations on 1 of 5")
-    assert "behind shgo (at shgo's count): one seed behind shgo, refused at shgo's count, hung at shgo's count;" in text
+    assert text.startswith("find_optima finds at least as many known minima as both peers at no more evaluations on 1 of 4")
+    assert "behind shgo (at shgo's count): one seed behind shgo, refused at shgo's count;" in text
     assert text.endswith("behind the multistart: behind the multistart.")
 
 
@@ -95,7 +94,7 @@ def test_table_cells_give_spans_means_and_summed_false_points():
     line = peers.table({"x": (HIMMELBLAU, rows)}).splitlines()[2]
     assert line.startswith("| Himmelblau | 2 | 4 | 2-4 | 200 | 0.10 / 0.10 | 2 | 2/2 | 4 | 100 |")
     assert line.endswith("| 1-2 in 100 (success 1/2, false 0) |")
-    assert peers._at_shgo([_row(4, 4, 4, "-"), _row(4, 4, 4, "hung")]) == "- / hung"
+    assert peers._at_shgo([_row(4, 4, 4, 4), _row(4, 4, 4, "-")]) == "-"
 
 
 def test_find_optima_below_its_least_budget_is_a_dash():

@@ -12,8 +12,7 @@ On the same ten functions with several known minima (the
   Sobol sequence (``seed``), one after another, stopped when it has spent find_optima's
   evaluations (the descent under way then is dropped);
 - ``find_optima`` again with ``max_evaluations`` = shgo's count (``-`` when that is below
-  what find_optima accepts: it raises ConfigError; ``hung`` when it had not returned
-  after ``HANG_SECONDS`` of wall time, see :func:`run_find_optima`).
+  what find_optima accepts: it raises ConfigError).
 
 No 6-D function: shgo (``n=256 * 6``, ``iters=3``, sobol) on 4 coupled wells in 6-D had
 not returned after 3 min 54 s of CPU (the machine loaded), against 54 s for the 5-D
@@ -47,7 +46,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import signal
 import sys
 import time
 from types import SimpleNamespace
@@ -62,7 +60,6 @@ from runners.benchmarks import replace_block
 MERGE_SHARE = 1e-3  # multistart endpoints closer than this x the box diagonal are one point
 SOBOL_POINTS = 2**14  # multistart starts drawn (more than any budget here uses)
 QUICK = ("Himmelblau", "double wells 3-D")
-HANG_SECONDS = 60  # find_optima at a small budget can loop without evaluating (see run_find_optima)
 BEGIN, END = "<!-- peers table: begin -->", "<!-- peers table: end -->"
 NAMES = ("Himmelblau", "six-hump camel back", "Branin", "narrow + wide basins", "Shubert 2-D", "Vincent 2-D",
          "equal wells 2-D", "double wells 3-D", "double wells 4-D", "double wells 5-D")
@@ -70,10 +67,6 @@ NAMES = ("Himmelblau", "six-hump camel back", "Branin", "narrow + wide basins", 
 
 class Budget(Exception):
     """Raised by :class:`Counted` when its limit is reached."""
-
-
-class Hung(Exception):
-    """Raised by the alarm of :func:`run_find_optima`."""
 
 
 class Counted:
@@ -146,19 +139,11 @@ def timed(fn):
 
 
 def run_find_optima(case: target.Case, seed: int, max_evaluations=None) -> dict | str:
-    """find_optima's row; ``"-"`` when ``max_evaluations`` is below what it accepts,
-    ``"hung"`` when it has not returned after ``HANG_SECONDS`` (main's 99bb034 loops for
-    ever in :func:`rlns.find_search.search` when the algorithm, given a few dozen
-    evaluations, spends none and says it has finished: Vincent 2-D, seed 0, 2 000)."""
+    """find_optima's row; ``"-"`` when ``max_evaluations`` is below what it accepts."""
     from rlns import find_optima
     from rlns.errors import ConfigError
 
-    def alarm(*_):
-        raise Hung
-
     counted = Counted(case.fun)
-    previous = signal.signal(signal.SIGALRM, alarm)
-    signal.alarm(HANG_SECONDS)
     try:
         res, wall, cpu = timed(lambda: find_optima(counted.many, case.bounds, vectorized=True, seed=seed,
                                                    max_evaluations=max_evaluations))
@@ -166,11 +151,6 @@ def run_find_optima(case: target.Case, seed: int, max_evaluations=None) -> dict 
         if err.field != "max_evaluations":
             raise
         return "-"
-    except Hung:
-        return "hung"
-    finally:
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, previous)
     within = res.fun <= res.fun[0] + res.threshold if len(res.fun) else np.zeros(0, dtype=bool)
     found, false = judged(case, res.x[within], res.fun[within])
     return {"found": found, "false": false, "nfev": counted.nfev, "wall": wall, "cpu": cpu, "success": bool(res.success),
@@ -238,9 +218,8 @@ def _cell(rows, key: str) -> str:
 
 def _at_shgo(rows) -> str:
     r = [row["fo_at_shgo"] for row in rows]
-    failed = sorted({x for x in r if isinstance(x, str)})
-    if failed:
-        return " / ".join(failed)
+    if any(isinstance(x, str) for x in r):
+        return "-"
     return (f"{_span([x['found'] for x in r])} in {np.mean([x['nfev'] for x in r]):,.0f} "
             f"(success {sum(x['success'] for x in r)}/{len(r)}, false {sum(x['false'] for x in r)})")
 
