@@ -84,7 +84,12 @@ def test_verdict_needs_every_seed_at_least_level_with_each_peer():
     text = peers.verdict(results)
     assert text.startswith("find_optima finds at least as many known minima as both peers at no more evaluations on 1 of 4")
     assert "behind shgo (at shgo's count): one seed behind shgo, refused at shgo's count;" in text
-    assert text.endswith("behind the multistart: behind the multistart.")
+    assert "behind the multistart: behind the multistart. " in text
+    # at the default budget every one of these is level with shgo or ahead
+    assert text.endswith("At its default budget (more evaluations than shgo's) it finds at least as many as shgo on "
+                         "4 of 4; behind: none.")
+    results["behind at the default budget"] = (dataclasses.replace(HIMMELBLAU, name="x"), [_row(3, 4, 3, 4)])
+    assert peers.verdict(results).endswith("on 4 of 5; behind: x.")
 
 
 def test_table_cells_give_spans_means_and_summed_false_points():

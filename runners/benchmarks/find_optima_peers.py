@@ -238,7 +238,8 @@ def table(results: dict) -> str:
 
 def verdict(results: dict) -> str:
     """Issue 38's goal, per function: in every seed find_optima finds at least as many known
-    minima as the multistart (at the same count) and, at shgo's count, as shgo."""
+    minima as the multistart (at the same count) and, at shgo's count, as shgo; then the
+    same against shgo at find_optima's default budget."""
     behind = {"shgo": [], "multistart": []}
     for case, rows in results.values():
         if any(isinstance(r["fo_at_shgo"], str) or r["fo_at_shgo"]["found"] < r["shgo"]["found"] for r in rows):
@@ -246,9 +247,12 @@ def verdict(results: dict) -> str:
         if any(r["fo"]["found"] < r["ms"]["found"] for r in rows):
             behind["multistart"].append(case.name)
     either = {n for names in behind.values() for n in names}
+    spent = [case.name for case, rows in results.values() if any(r["fo"]["found"] < r["shgo"]["found"] for r in rows)]
     return (f"find_optima finds at least as many known minima as both peers at no more evaluations on "
             f"{len(results) - len(either)} of {len(results)} functions; behind shgo (at shgo's count): "
-            f"{', '.join(behind['shgo']) or 'none'}; behind the multistart: {', '.join(behind['multistart']) or 'none'}.")
+            f"{', '.join(behind['shgo']) or 'none'}; behind the multistart: {', '.join(behind['multistart']) or 'none'}. "
+            f"At its default budget (more evaluations than shgo's) it finds at least as many as shgo on "
+            f"{len(results) - len(spent)} of {len(results)}; behind: {', '.join(spent) or 'none'}.")
 
 
 def run() -> list[dict]:
