@@ -136,3 +136,10 @@ def test_rows_written_before_the_platform_was_recorded_count_as_unrecorded():
                          "platform_portable": [None, True]})  # fmt: skip
     assert "unrecorded (1 runs" in describe_platforms(runs)
     assert "unrecorded (1 runs)" in platform_mixes(runs, ["problem", "algorithm", "cfg_hash"])[0]
+
+
+def test_a_tables_platforms_are_listed_in_digest_order_whatever_the_rows_order():
+    runs = pd.DataFrame({"platform": ["bbb", "aaa", "bbb"], "platform_cpu": ["Y", "X", "Y"], "platform_simd": ["V"] * 3,
+                         "platform_blas": ["B"] * 3, "platform_portable": [False] * 3})  # fmt: skip
+    text = describe_platforms(runs)
+    assert text.index("aaa (X") < text.index("bbb (Y") and "bbb (Y, native, numpy V, B; 2 runs)" in text
