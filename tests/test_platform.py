@@ -143,3 +143,13 @@ def test_a_tables_platforms_are_listed_in_digest_order_whatever_the_rows_order()
                          "platform_blas": ["B"] * 3, "platform_portable": [False] * 3})  # fmt: skip
     text = describe_platforms(runs)
     assert text.index("aaa (X") < text.index("bbb (Y") and "bbb (Y, native, numpy V, B; 2 runs)" in text
+
+
+def test_check_portable_refuses_pins_set_after_numpy_was_imported(monkeypatch):
+    if platform_columns()["platform_simd"] == "X86_V2":
+        pytest.skip("this test process was started with the pins: they are in effect")
+    for key, value in PORTABLE_ENV.items():
+        monkeypatch.setenv(key, value)
+    assert platform_info.portable_env_missing() == {}
+    with pytest.raises(RuntimeError, match="here: simd"):  # set, but numpy chose its SIMD before
+        platform_info.check_portable()
