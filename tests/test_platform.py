@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import json
 import os
+import platform
+import re
 import subprocess
 import sys
 
@@ -34,6 +36,13 @@ def test_the_columns_name_cpu_simd_blas_numba_and_versions():
     assert "OpenBLAS" in info["platform_blas"] and " threads " in info["platform_blas"]
     for package in ("numpy", "scipy", "numba", "pyarrow", "glibc"):
         assert f"{package} " in info["platform_versions"]
+    # the values, not only the names (mutants reading the wrong field survived the above)
+    from numpy._core import _multiarray_umath as umath
+
+    assert info["platform_simd"].split("+")[0] == umath.__cpu_baseline__[-1]
+    assert f"glibc {platform.libc_ver()[1] or 'none'} " in info["platform_versions"]
+    assert all(re.match(r"OpenBLAS \d+\.\d+\S* core ", lib) for lib in info["platform_blas"].split("; "))
+    assert re.fullmatch(r"[0-9a-f]{10}", info["platform"]) and not info["platform_cpu"].startswith("model name")
 
 
 def test_the_digest_follows_what_decides_bits_and_not_the_cpu_name():
