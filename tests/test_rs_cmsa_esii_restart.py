@@ -10,7 +10,7 @@ import pytest
 
 from rlns.algorithms import taboo
 from rlns.algorithms.cmsa import Subpopulation
-from rlns.algorithms.rs_cmsa_esii import R0_GROWTH, ESIIState, RSCMSAESII
+from rlns.algorithms.rs_cmsa_esii import R0_GROWTH, TOL_HIST_FUN, ESIIState, RSCMSAESII
 from tests.test_rs_cmsa import Basins, task_for
 
 PROBLEM = Basins([[-3.0, -3.0], [3.0, 3.0]])
@@ -49,3 +49,23 @@ def test_a_minimum_exactly_tolerance_above_the_best_is_archived_and_one_that_far
     state = _end(5.0, archived_f=1.0, best=1.0 - TOL)
     assert len(state.archive.f) == 0
     assert len(_end(5.0, archived_f=1.0, best=np.nextafter(1.0 - TOL, 2.0)).archive.f) == 1
+
+
+def _refound(archived_f):
+    """The archive after a subpopulation ends at value 0 next to the one archived minimum,
+    at (3, 3) with ``archived_f``: the same basin."""
+    state = ESIIState(X=np.empty((0, 2)), f=np.empty(0), radius=0.0, radius_used=0.5, best=0.0)
+    state.archive = taboo.Archive(np.array([[3.0, 3.0]]), np.array([archived_f]), np.array([1.5]))
+    state.sub = Subpopulation.start(np.array([3.0, 3.0]), 0.1, np.ones(2))
+    state.sub.best_X, state.sub.best_f, state.sub.iteration = np.array([3.0001, 3.0]), 0.0, 50
+    RSCMSAESII()._end_restart(task_for(PROBLEM), state)
+    assert len(state.archive.f) == 1  # refound, not a new basin
+    return state.archive
+
+
+def test_a_refound_minimum_replaces_the_archived_one_only_when_better_by_more_than_tol_hist_fun():
+    for archived_f in (0.5 * TOL_HIST_FUN, TOL_HIST_FUN):
+        arch = _refound(archived_f)
+        assert arch.f[0] == archived_f and np.array_equal(arch.X[0], [3.0, 3.0])
+    arch = _refound(3 * TOL_HIST_FUN)
+    assert arch.f[0] == 0.0 and np.array_equal(arch.X[0], [3.0001, 3.0])
