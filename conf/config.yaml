@@ -17,14 +17,14 @@ defaults:
 
 # The run's own settings (experiment_name, seeds, seed_start, budget.*, metrics.*,
 # runner.*) take their defaults, checks and meanings from RunConfig, Budget, Metrics and
-# Runner in rlns/config.py; rlns-run --cfg job prints them composed.
+# Runner in rlns/config/validation.py; rlns-run --cfg job prints them composed.
 
 hydra:
   output_subdir: null   # rlns writes its own provenance into every result row
   run:
     dir: .
   sweep:
-    dir: ${runner.results_dir}/${experiment_name}/.sweeps
+    dir: ${runner.results_dir}/.sweeps/${experiment_name}  # beside the experiment folder, which holds run files only
     subdir: ${hydra.job.num}
   job:
     chdir: false

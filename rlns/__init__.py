@@ -1,14 +1,15 @@
 """rlns: multimodal (niching) optimisation around the RLNS operator of Hong, Shen and Pan.
 
 ``rlns.find_optima(fun, bounds)`` finds every distinct minimum of your own function
-(:mod:`rlns.find`); ``rlns.solve_ik(robot, T)`` every inverse kinematics solution of an arm
+(:mod:`rlns.find.optima`); ``rlns.solve_ik(robot, T)`` every inverse kinematics solution of an arm
 (:mod:`rlns.ik`); ``rlns-run`` runs experiments; ``rlns.load_results`` reads them (README).
 """
 
 from __future__ import annotations
 
-__version__ = "0.1.0"
-_LAZY = {"find_optima": "rlns.find", "OptimaResult": "rlns.find", "solve_ik": "rlns.ik", "IKResult": "rlns.ik", "self_motion": "rlns.ik"}
+from rlns.version import __version__ as __version__  # re-exported: rlns.__version__
+
+_LAZY = {"find_optima": "rlns.find.optima", "OptimaResult": "rlns.find.optima", "solve_ik": "rlns.ik", "IKResult": "rlns.ik", "self_motion": "rlns.ik"}
 
 
 def __getattr__(name: str):
@@ -26,11 +27,11 @@ def load_results(path, columns: list[str] | None = None):
 
     ``columns=None`` reads every column (a problem's own, e.g. the IK counts, included).
     Files of any rlns version are read alike; an invalid file (truncated, foreign) raises
-    :class:`rlns.results.ResultFileError` naming every such file. See docs/results.md.
+    :class:`rlns.run.results.ResultFileError` naming every such file. See docs/results.md.
     """
     from pathlib import Path
 
-    from rlns.results import ResultFileError, read_results
+    from rlns.run.results import ResultFileError, read_results
 
     table, bad = read_results(Path(path), columns)
     if bad:

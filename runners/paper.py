@@ -7,7 +7,7 @@ and by the figures (:mod:`runners.figures`); neither imports the other for it.
   ``quick`` (a few minutes), as overrides of ``conf/experiment/*.yaml``;
 - ``TABLES``: Tables 5-9, each a list of columns, a column being the overrides that select
   its cell in its experiment; ``IK_COLUMNS``: Table 11's;
-- :func:`cell_hash`: the hash of the cell a column selects (rlns.experiment.Cell.hash), by
+- :func:`cell_hash`: the hash of the cell a column selects (rlns.run.experiment.Cell.hash), by
   which its rows are found in the results.
 """
 
@@ -18,11 +18,11 @@ import functools
 
 from hydra import compose, initialize_config_dir
 
-from rlns.analysis import CRITERIA
+from rlns.report.analysis import CRITERIA
 from rlns.catalogue import display_name
-from rlns.config import validate
-from rlns.experiment import Cell
-from rlns.run_cli import CONF_DIR
+from rlns.config.validation import validate
+from rlns.run.experiment import Cell
+from rlns.conf import CONF_DIR
 
 CEC = [f"cec2015_f{i}" for i in range(1, 11)]
 POSES = 30
@@ -84,10 +84,10 @@ def experiment_cells(experiment: str, scale: str) -> list[list[str]]:
 
 @functools.lru_cache(maxsize=None)
 def validated_cell(experiment: str, scale: str, overrides: tuple[str, ...]):
-    """The validated config (rlns.config.validate) of the cell ``overrides`` select in
+    """The validated config (rlns.config.validation.validate) of the cell ``overrides`` select in
     ``experiment`` at ``scale``: composed as ``rlns-run -m +experiment=<experiment> <scale
     overrides>`` composes that job, once per process (the runs, tables and figures share it)."""
-    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = compose("config", overrides=[f"+experiment={experiment}", *scale_overrides(scale, experiment), *overrides])
     return validate(cfg)
 

@@ -1,5 +1,5 @@
 """Plug-ins by name and the code in a cell's identity, in-process (the installed routes:
-tests/test_plugins_install.py): rlns.plugins, rlns.catalogue, rlns.code_identity."""
+tests/test_plugins_install.py): rlns.plugins, rlns.catalogue, rlns.run.code_identity."""
 
 from __future__ import annotations
 
@@ -12,13 +12,15 @@ import textwrap
 import pandas as pd
 import pytest
 
-from rlns import catalogue, code_identity, plugins
-from rlns.analysis import code_versions, summarize_cells
-from rlns.cli import prepare
-from rlns.run_cli import override_keys
-from rlns.config import validate
+from rlns import catalogue, plugins
+
+from rlns.run import code_identity
+from rlns.report.analysis import code_versions, summarize_cells
+from rlns.cli.overrides import prepare
+from rlns.cli.run import override_keys
+from rlns.config.validation import validate
 from rlns.errors import ConfigError
-from rlns.experiment import Cell
+from rlns.run.experiment import Cell
 
 WALK = textwrap.dedent(
     """
@@ -187,7 +189,7 @@ def test_the_code_of_a_class_in_a_script_is_the_scripts_file(tmp_path):
 
     script = tmp_path / "script.py"
     body = "from rlns.algorithms.random_search import RandomSearch\nclass Mine(RandomSearch):\n    name = 'mine'\n"
-    show = "from rlns.code_identity import algorithm_code\nprint(algorithm_code(Mine)['digest'])\n"
+    show = "from rlns.run.code_identity import algorithm_code\nprint(algorithm_code(Mine)['digest'])\n"
 
     def digest(text: str) -> str:
         script.write_text(text + show)
@@ -261,3 +263,45 @@ def test_the_code_of_rlns_own_classes_is_read_once_per_process_and_a_users_at_ev
     code_identity.algorithm_code(walk)
     code_identity.algorithm_code(walk)
     assert len(read) == 3  # the user's class twice
+
+
+BARE = textwrap.dedent(
+    """
+    from rlns.algorithms.base import Algorithm, State
+
+    class Bare(Algorithm):
+        name = "bare"
+
+        def init(self, task):
+            X = task.problem.sample_uniform(task.population, task.rng)
+            return State(X=X, f=task.evaluate(X))
+
+        def step(self, task, state):
+            return state
+
+    class BadParams(Bare):
+        name = "bad_params"
+        Params = dict
+    """
+)
+
+
+def test_a_plugin_without_params_takes_none_and_errors_name_the_users_file(tmp_path):
+    """Issue 40, item 4: on main a class without Params was refused, naming the internal
+    module ``rlns_user_<digest>`` of the file."""
+    path = tmp_path / "bare_mod.py"
+    path.write_text(BARE)
+    target = f"{path}:Bare"
+    v = validate({"algorithm": {"_target_": plugins.CUSTOM_TARGET, "target": target}, "problem": HIMMELBLAU, "budget": BUDGET})
+    assert v.algorithm.name == "bare" and dataclasses.fields(v.algorithm.params) == ()
+    with pytest.raises(ConfigError) as err:
+        validate({"algorithm": {"_target_": plugins.CUSTOM_TARGET, "target": target, "x": 1}, "problem": HIMMELBLAU, "budget": BUDGET})
+    assert err.value.field == "algorithm.x" and "Bare takes no parameters" in str(err.value)
+    with pytest.raises(ConfigError) as err:
+        plugins.load_algorithm(f"{path}:BadParams")
+    assert f"{path}:BadParams: its Params must be a dataclass" in str(err.value) and "rlns_user_" not in str(err.value)
+    loaded = plugins.load_algorithm(target)  # a class of the file, named without loading it again
+    assert plugins.written_as(loaded) == f"{path.resolve()}:Bare"
+    with pytest.raises(ConfigError) as err:
+        plugins.check_algorithm_class(plugins.load_algorithm(target).init, "algorithm.target")
+    assert str(path.resolve()) in str(err.value) and "rlns_user_" not in str(err.value)

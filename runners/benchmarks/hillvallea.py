@@ -41,7 +41,7 @@ from rlns.algorithms.hillvallea import HillVallEA
 from rlns.metrics import cec2013_count
 from rlns.optimize import minimize
 from rlns.problems.cec2013 import make
-from rlns.warmup import warm_up
+from rlns.run.warmup import warm_up
 from runners.benchmarks import best_cpu_seconds
 
 ACCURACY = 1e-5
@@ -58,7 +58,8 @@ def port_runs(function: int, runs: int, mode: str, repeats: int = 1) -> list[dic
     for seed in range(runs):
         results = []
         seconds = best_cpu_seconds(
-            lambda: results.append(minimize(alg, problem, population=1, seed=seed, max_evaluations=problem.max_evaluations)), repeats
+            lambda: results.append(minimize(alg, problem, population=1, seed=seed, max_evaluations=problem.max_evaluations)),  # noqa: B023 (timed at once, in this iteration)
+            repeats,
         )
         res = results[-1]
         found = cec2013_count(res.X, res.f, problem, ACCURACY) if len(res.f) else 0
