@@ -1,4 +1,4 @@
-"""rlns/league.py ``ranking``: what its mutation check (issue 41) found untested -- the
+"""rlns/league/table.py ``ranking``: what its mutation check (issue 41) found untested -- the
 unranked entries listed after the ranked ones whatever their mean, published means only in
 a ranking over all 20 functions, and the table's shape."""
 
@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pandas as pd
 
-from rlns import league
+from rlns.league import table as league
 from tests.test_league import _cells
 
 MEANS = pd.DataFrame([{"entry": "g", "kind": "published", "mean_PR": 0.3, "source": "m.csv"}])

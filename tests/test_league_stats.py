@@ -1,4 +1,4 @@
-"""rlns/league_stats.py: the cases its mutation check (issue 41) found untested: two samples
+"""rlns/league/stats.py: the cases its mutation check (issue 41) found untested: two samples
 of one value, an adjusted p-value at ``alpha`` exactly, an outcome no comparison gave, and
 the columns of the table."""
 
@@ -7,7 +7,7 @@ from __future__ import annotations
 import pandas as pd
 import pytest
 
-from rlns import league_stats
+from rlns.league import stats as league_stats
 from tests.test_league import _level_runs
 
 
