@@ -68,7 +68,9 @@ def test_replace_block_rewrites_only_between_the_markers(tmp_path):
 
 
 def _row(fo, shgo, ms, at_shgo):
-    side = lambda found: {"found": found, "false": 0, "nfev": 100, "wall": 0.1, "cpu": 0.1}
+    def side(found):
+        return {"found": found, "false": 0, "nfev": 100, "wall": 0.1, "cpu": 0.1}
+
     at = at_shgo if isinstance(at_shgo, str) else {**side(at_shgo), "success": False}
     return {"fo": {**side(fo), "success": True}, "shgo": side(shgo), "ms": side(ms), "fo_at_shgo": at}
 
