@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import json
 import os
+import platform
+import re
 import subprocess
 import sys
 
@@ -35,6 +37,13 @@ def test_the_columns_name_cpu_simd_blas_numba_and_versions():
     assert "OpenBLAS" in info["platform_blas"] and " threads " in info["platform_blas"]
     for package in ("numpy", "scipy", "numba", "pyarrow", "glibc"):
         assert f"{package} " in info["platform_versions"]
+    # the values, not only the names (mutants reading the wrong field survived the above)
+    from numpy._core import _multiarray_umath as umath
+
+    assert info["platform_simd"].split("+")[0] == umath.__cpu_baseline__[-1]
+    assert f"glibc {platform.libc_ver()[1] or 'none'} " in info["platform_versions"]
+    assert all(re.match(r"OpenBLAS \d+\.\d+\S* core ", lib) for lib in info["platform_blas"].split("; "))
+    assert re.fullmatch(r"[0-9a-f]{10}", info["platform"]) and not info["platform_cpu"].startswith("model name")
 
 
 def test_the_digest_follows_what_decides_bits_and_not_the_cpu_name():
@@ -136,3 +145,20 @@ def test_rows_written_before_the_platform_was_recorded_count_as_unrecorded():
                          "platform_portable": [None, True]})  # fmt: skip
     assert "unrecorded (1 runs" in describe_platforms(runs)
     assert "unrecorded (1 runs)" in platform_mixes(runs, ["problem", "algorithm", "cfg_hash"])[0]
+
+
+def test_a_tables_platforms_are_listed_in_digest_order_whatever_the_rows_order():
+    runs = pd.DataFrame({"platform": ["bbb", "aaa", "bbb"], "platform_cpu": ["Y", "X", "Y"], "platform_simd": ["V"] * 3,
+                         "platform_blas": ["B"] * 3, "platform_portable": [False] * 3})  # fmt: skip
+    text = describe_platforms(runs)
+    assert text.index("aaa (X") < text.index("bbb (Y") and "bbb (Y, native, numpy V, B; 2 runs)" in text
+
+
+def test_check_portable_refuses_pins_set_after_numpy_was_imported(monkeypatch):
+    if platform_columns()["platform_simd"] == "X86_V2":
+        pytest.skip("this test process was started with the pins: they are in effect")
+    for key, value in PORTABLE_ENV.items():
+        monkeypatch.setenv(key, value)
+    assert platform_info.portable_env_missing() == {}
+    with pytest.raises(RuntimeError, match="here: simd"):  # set, but numpy chose its SIMD before
+        platform_info.check_portable()
