@@ -267,7 +267,7 @@ def found(case: Case, res) -> int:
 def claims(res) -> bool:
     """What the success rules claim of a run: ``res.success`` for the algorithm they were
     measured with; for another (whose ``success`` is never True), what it would be."""
-    return bool(len(res.x) and res.saturated and not res.unpolished)
+    return bool(len(res.x) and res.confirmed and res.saturated and not res.unpolished)
 
 
 def measure(case: Case, seeds=SEEDS, algorithm: str | None = None) -> list[dict]:
