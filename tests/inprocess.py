@@ -30,7 +30,7 @@ from pathlib import Path
 PROGRAMS = {
     "rlns.cli.run": "rlns-run",
     "rlns.cli.analyze": "rlns-analyze",
-    "rlns.league": "rlns-league",
+    "rlns.league.table": "rlns-league",
     "rlns.cli.ik": "rlns-ik",
     "rlns.cli.data": "rlns-data",
 }

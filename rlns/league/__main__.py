@@ -1,5 +1,7 @@
-"""``python -m rlns.league``: rlns-league (:func:`rlns.league.table.main`)."""
+"""``python -m rlns.league``: rlns-league (:func:`rlns.league.table.main`), its exit status too."""
+
+import sys
 
 from rlns.league.table import main
 
-main()
+sys.exit(main())

@@ -59,7 +59,8 @@ def exit_status(err: BaseException) -> int:
 @contextlib.contextmanager
 def stopping_on_signals():
     """Within: SIGTERM and SIGHUP (and SIGINT, unless it is ignored, as in a background
-    job) raise :class:`Interrupted` once; later ones are ignored until the block ends.
+    job) raise :class:`Interrupted` once; later ones are ignored, also after the block
+    (the command is then ending: a second signal during its exit must not kill it).
     Outside the main thread (nothing can be installed there) the block runs as it is."""
     if threading.current_thread() is not threading.main_thread():
         yield
@@ -76,8 +77,9 @@ def stopping_on_signals():
     try:
         yield
     finally:
-        for s, old in previous.items():
-            signal.signal(s, old)
+        for s, old in previous.items():  # stopped by a signal, the command is ending: later ones are
+            signal.signal(s, signal.SIG_IGN if _RECEIVED else old)  # ignored (a Python handler would be
+            # reset to the default at the interpreter's exit, and a late second signal would kill it)
 
 
 @contextlib.contextmanager
