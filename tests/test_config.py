@@ -201,7 +201,7 @@ def test_registering_the_catalogue_imports_no_entry_and_composing_imports_only_t
     import subprocess
     import sys
 
-    code = ("import sys\nfrom hydra import compose, initialize_config_dir\nimport rlns.config\nfrom rlns import catalogue\n"
+    code = ("import sys\nfrom hydra import compose, initialize_config_dir\nimport rlns.config.validation\nfrom rlns import catalogue\n"
             "def loaded():\n    return sorted(m for m in sys.modules if m.startswith(('rlns.algorithms.', 'rlns.problems.')))\n"
             "print(loaded())\n"
             "with initialize_config_dir(config_dir=str(catalogue.CONF_DIR), version_base='1.3'):\n"

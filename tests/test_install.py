@@ -72,7 +72,7 @@ def test_find_optima_runs_from_the_installed_package(installed):
         "print(len(res.x), res.nfev)\n"
     )
     found, nfev = _run([str(bin_dir / "python"), "-c", code], work, env).stdout.split()
-    assert found == "4" and int(nfev) <= 20_000
+    assert found == "4" and int(nfev) <= 40_000  # the default budget, 20 000 x d
 
 
 def test_the_league_ranks_a_users_runs_under_her_working_directory(installed, cec2013_data_dir):
@@ -81,8 +81,9 @@ def test_the_league_ranks_a_users_runs_under_her_working_directory(installed, ce
     for k in (1, 2):
         _run([str(bin_dir / "rlns-run"), "+experiment=cec2013", "algorithm=cde", f"problem.function={k}", "seeds=2",
               "budget.evaluations=2000", "experiment_name=mine", "runner.workers=1", "runner.progress=false"], work, env)  # fmt: skip
-    _run([str(bin_dir / "rlns-league"), "results/mine"], work, env)
+    _run([str(bin_dir / "rlns-league"), "results/mine", "--other-budgets"], work, env)  # 2 000, not the protocol's
     out = work / "results" / "league"
     assert {p.name for p in out.iterdir()} == {"cec2013.md", "cec2013.csv", "cec2013_tests.csv", "cec2013.png"}
+    assert "(other budget)" in (out / "cec2013.md").read_text()  # her entry, flagged
     assert "| hillvallea | **rlns** |" in (out / "cec2013.md").read_text()  # the shipped league cells
     assert not list(bin_dir.parent.rglob("site-packages/results"))

@@ -16,7 +16,8 @@ from rlns.cli.run import CONF_DIR, run
 
 @pytest.mark.parametrize("workers", [1, 2])
 def test_the_runner_reports_evaluations_within_runs_summed_over_its_workers(cec2013_data_dir, tmp_path, monkeypatch, capsys, workers):
-    monkeypatch.setattr(progress, "LOG_EVERY", 0.2)  # capsys is no terminal: log lines, not the bar
+    monkeypatch.setattr(progress, "LOG_EVERY", 0.05)  # capsys is no terminal: log lines, not the bar
+    monkeypatch.setattr(progress, "REFRESH", 0.02)  # a warm machine runs the cell in about a second
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
         cfg = compose("config", overrides=[
             "+experiment=cec2013", "algorithm=cde", "problem.function=6", "seeds=2", "budget.evaluations=60000",

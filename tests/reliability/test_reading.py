@@ -47,8 +47,9 @@ def test_one_liners_read_the_experiment_folder(tmp_path):
     assert len(expected) == 4 and {e[1] for e in expected} == {"pso", "random_search"}
     for name, line in ONE_LINERS.items():
         assert read_in_subprocess(line, results / "default") == expected, name
-    # summaries sit beside the dataset, never inside it
-    assert sorted(p.name for p in results.iterdir()) == ["default", "default.summary.csv", "default.summary.md"]
+    # summaries and figures sit beside the dataset, never inside it
+    figures = [f"default.{kind}.{ext}" for kind in ("convergence", "peak_ratio") for ext in ("png", "svg")]
+    assert sorted(p.name for p in results.iterdir()) == sorted(["default", "default.summary.csv", "default.summary.md", *figures])
 
 
 def test_files_of_the_previous_layout_stay_readable(tmp_path):
