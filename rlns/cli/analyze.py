@@ -18,6 +18,9 @@ ratio per problem and accuracy level, one bar per algorithm, and the convergence
 value and optima found against evaluations, median and quartiles over seeds), each as
 ``<folder>.peak_ratio.png``/``.svg`` and ``<folder>.convergence.png``/``.svg``.
 
+``--export ioh`` also writes the runs in the IOHprofiler format under ``<folder>.ioh/``
+(rlns.report.ioh), for IOHanalyzer.
+
 ``rlns-analyze compact RESULTS_FOLDER`` merges the per-run files of each problem into one
 ``compacted.parquet`` per problem folder, without losing a row (reruns and analysis read
 both kinds of file).
@@ -76,6 +79,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("folder", type=Path, help="an experiment folder, e.g. results/default")
     parser.add_argument("--no-write", action="store_true", help="print only; do not write summary files or figures")
     parser.add_argument("--no-figures", action="store_true", help="write the tables only, no figures")
+    parser.add_argument("--export", choices=["ioh"], help="also write the runs for IOHanalyzer (IOHprofiler format) in <folder>.ioh/")
     args = parser.parse_args(argv)
     # imported once the arguments are read, so that --help and a usage error answer at once (no pandas, pyarrow)
     from rlns.report.analysis import CELL, code_versions, describe_instances, instance_conflicts, load_runs, paper_layout, summarize_cells
@@ -118,28 +122,50 @@ def main(argv: list[str] | None = None) -> int:
         if not args.no_figures:
             for path in _figures(args.folder, summary):
                 console.print(f"wrote {path}", soft_wrap=True, highlight=False)
+    if args.export == "ioh":
+        out, written, left_out = _export_ioh(args.folder, summary)
+        console.print(f"wrote {len(written)} IOHprofiler files under {out}", soft_wrap=True, highlight=False)
+        if left_out:
+            err.print("[bold yellow]note:[/bold yellow]", f"{left_out} runs without a history or a finite final value left out of the export")
     return 1 if bad or conflicts else 0
 
 
 def _figures(folder: Path, summary) -> list[Path]:
     """Draw the figures of ``folder``'s runs beside it, each row under its table label."""
-    import pandas as pd
-
     from rlns.report.analysis import CELL, LEVELS, load_runs
     from rlns.report.figures import figure_files
     from rlns.run.results import write_atomic
 
     columns = [*CELL, "seed", "n_global", "found", "evaluations", *(f"cec2013_found_{lv}" for lv in LEVELS), "history_best", "history_found"]
     runs, _ = load_runs(folder, columns)
-    labels = summary.set_index(CELL)["label"]
-    labels = labels[~labels.index.duplicated()]
-    row_labels = runs.set_index(CELL).index.map(labels.to_dict())
     stem = folder.resolve()
     written = []
-    for name, content in figure_files(runs, pd.Series(row_labels, index=runs.index), stem.name).items():
+    for name, content in figure_files(runs, _row_labels(runs, summary), stem.name).items():
         write_atomic(stem.with_name(name), content)
         written.append(stem.with_name(name))
     return written
+
+
+def _row_labels(runs, summary):
+    """Each row's table label (the summary's, by cell)."""
+    import pandas as pd
+
+    from rlns.report.analysis import CELL
+
+    labels = summary.set_index(CELL)["label"]
+    labels = labels[~labels.index.duplicated()]
+    return pd.Series(runs.set_index(CELL).index.map(labels.to_dict()), index=runs.index)
+
+
+def _export_ioh(folder: Path, summary) -> tuple[Path, list[Path], int]:
+    """The runs of ``folder`` in the IOHprofiler format under ``<folder>.ioh/``."""
+    from rlns.report.analysis import CELL, load_runs
+    from rlns.report.ioh import COLUMNS, export_ioh
+
+    runs, _ = load_runs(folder, list(dict.fromkeys([*CELL, *COLUMNS])))
+    out = folder.resolve().with_name(f"{folder.resolve().name}.ioh")
+    written, left_out = export_ioh(runs, _row_labels(runs, summary), out)
+    return out, written, left_out
 
 
 if __name__ == "__main__":
