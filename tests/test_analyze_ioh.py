@@ -63,12 +63,14 @@ def test_trajectory_puts_iteration_i_of_L_at_evaluations_i_plus_1_over_L():
     assert trajectory(10, [5.0, 4.0, 4.0, 4.0], None) == [(2, 5.0), (5, 4.0), (10, 4.0)]  # the last line at the total
     assert trajectory(30, [], [np.inf, 2.5, 7.0]) == [(30, 2.5)]  # no history: the best finite final value
     assert trajectory(30, [], [np.inf]) == []
+    assert trajectory(30, [np.inf, np.nan], [4.0]) == [(30, 4.0)]  # no finite history: as without one
 
 
 def test_export_ioh_is_laid_out_as_iohs_logger_and_reads_back_to_the_rows(cec2013_data_dir, tmp_path, capsys):
     results = tmp_path / "results"
     _run_cells(results, "mine", ["random_search", "cde"], [1, 6], "runner.record_history=true")
-    assert analyze_cli.main([str(results / "mine"), "--no-figures", "--export", "ioh"]) == 0
+    assert analyze_cli.main([str(results / "mine"), "--no-write", "--export", "ioh"]) == 0
+    assert sorted(p.name for p in results.iterdir()) == ["mine", "mine.ioh"]  # --no-write: no tables, no figures
     out = results / "mine.ioh"
     assert f"wrote 8 IOHprofiler files under {out}" in " ".join(capsys.readouterr().out.split())
     assert sorted(p.name for p in out.iterdir()) == ["CDE", "random_search"]

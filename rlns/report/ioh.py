@@ -11,8 +11,8 @@ Values are the raw best value (the problems are minimised, as the rows store the
 row's ``history_best`` (one entry per iteration). A row keeps its total evaluations, not
 those of each iteration: iteration ``i`` of ``L`` is put at ``evaluations * (i + 1) // L``
 (as rlns.report.figures draws it), and the last line is at the run's total evaluations. A
-row without a history gets one line, its total evaluations and its best final value; a row
-with neither is left out (counted). Function ids: the problem's number (``cec2013_f6`` -> 6),
+row without a finite history value gets one line, its total evaluations and its best
+finite final value; a row with neither is left out (counted). Function ids: the problem's number (``cec2013_f6`` -> 6),
 else its 1-based place among the folder's problems in sorted order; suite: the name's prefix
 (``cec2013``) or ``rlns``; instance 1 (each problem here has one data instance).
 """
@@ -51,18 +51,19 @@ def function_ids(problems) -> dict[str, tuple[int, str]]:
 def trajectory(evaluations: int, history, final_f) -> list[tuple[int, float]]:
     """A run's (evaluation, best value) lines: iteration ``i`` of ``L`` at
     ``evaluations * (i + 1) // L``, one line per strict improvement, the last at
-    ``evaluations``; empty if the row has neither a history nor a finite final value."""
+    ``evaluations``. Without a finite history value: one line, ``evaluations`` and the best
+finite final value; empty if there is none either."""
     h = np.asarray(history if history is not None else [], dtype=float)
-    if len(h) == 0:
+    at = (int(evaluations) * np.arange(1, len(h) + 1)) // max(len(h), 1)
+    lines, best = [], np.inf
+    for e, y in zip(at, h):
+        if y < best:  # finite improvements only (a NaN or inf entry is no value)
+            lines.append((max(int(e), 1), float(y)))
+            best = y
+    if not lines:
         f = np.asarray(final_f if final_f is not None else [], dtype=float)
         f = f[np.isfinite(f)]
         return [(int(evaluations), float(f.min()))] if len(f) else []
-    at = (int(evaluations) * np.arange(1, len(h) + 1)) // len(h)
-    lines, best = [], np.inf
-    for e, y in zip(at, h):
-        if y < best:
-            lines.append((max(int(e), 1), float(y)))
-            best = y
     if lines[-1][0] != int(evaluations):
         lines.append((int(evaluations), float(best)))
     return lines
