@@ -1,24 +1,17 @@
-"""The reproduction's figures (runners/figures.py) drawn from synthetic result files: counts
-get integer ticks, fig. 7 a legend, fig. 4 its 1e-8 floor labelled. The figures are caught
-as matplotlib objects (plt.close is intercepted), so what is asserted is what is drawn."""
+"""The paper's figures (rlns/report/paper_figures.py, which runners/figures.py writes) drawn from synthetic result files: counts
+get integer ticks, fig. 7 a legend, fig. 4 its 1e-8 floor labelled. The functions return
+the matplotlib figures, so what is asserted is what is drawn."""
 
 from __future__ import annotations
 
 import numpy as np
 import pandas as pd
-import pytest
 
+from rlns.report import paper_figures as figures
+from rlns.report.analysis import load_runs
 from rlns.run.results import run_dir, run_path, write_run
-from runners import figures
 
 HASH = "0123456789"
-
-
-@pytest.fixture
-def drawn(monkeypatch):
-    caught = []
-    monkeypatch.setattr(figures.plt, "close", caught.append)
-    return caught
 
 
 def row(problem: str, seed: int, best: list[float]) -> dict:
@@ -32,20 +25,19 @@ def row(problem: str, seed: int, best: list[float]) -> dict:
     }
 
 
-def test_counts_have_integer_ticks(tmp_path, drawn):
+def test_counts_have_integer_ticks():
     runs = pd.DataFrame({"problem": "cec2015_f1", "cfg_hash": HASH, "found": [0, 1, 2, 1]})
-    figures.boxplots(runs, {("SSA-RLNS", f"cec2015_f{i}"): HASH for i in range(1, 11)}, tmp_path)
-    ax = drawn[0].axes[0]
+    ax = figures.boxplots(runs, {("SSA-RLNS", f"cec2015_f{i}"): HASH for i in range(1, 11)})["fig5_boxplots"].axes[0]
     ticks = [t for t in ax.get_yticks() if ax.get_ylim()[0] <= t <= ax.get_ylim()[1]]
     assert len(ticks) >= 2 and all(float(t).is_integer() for t in ticks), ticks
 
 
-def test_convergence_labels_its_floor(tmp_path, drawn):
-    f_star = figures.get_problem("cec2015_f1").f_star
+def test_convergence_labels_its_floor(tmp_path):
+    f_star = figures.catalogue.get_problem("cec2015_f1").f_star
     for seed in range(2):  # the last values reach f*: drawn on the floor
         write_run(run_path(run_dir(tmp_path, "quick", "cec2015_f1", "ssa_rlns", HASH), seed), row("cec2015_f1", seed, [f_star + 10.0, f_star + 1.0, f_star]))
-    figures.convergence(tmp_path / "quick", {("SSA-RLNS", "cec2015_f1"): HASH}, tmp_path)
-    (fig,) = drawn
+    runs, _ = load_runs(tmp_path / "quick", ["problem", "cfg_hash", "history_best", "history_found"])
+    fig = figures.convergence(runs, {("SSA-RLNS", "cec2015_f1"): HASH})
     top = fig.axes[0]
     assert np.isclose(top.lines[0].get_ydata()[-1], figures.FLOOR)
     assert any(np.allclose(line.get_ydata(), figures.FLOOR) for line in top.lines[1:])  # the floor line
@@ -55,9 +47,8 @@ def test_convergence_labels_its_floor(tmp_path, drawn):
     assert visible == [0.0, 1.0], visible  # a mean count below 1 still gets the integer ticks 0 and 1
 
 
-def test_snapshots_have_a_legend(tmp_path, drawn):
-    figures.snapshots(tmp_path, population=50)
-    (fig,) = drawn
+def test_snapshots_have_a_legend():
+    fig = figures.snapshots(population=50)
     legend = fig.axes[0].get_legend()
     assert legend is not None
     assert [t.get_text() for t in legend.get_texts()] == ["population (50)", "global optima"]

@@ -16,7 +16,10 @@ at all five accuracy levels.
 Beside the tables, figures (rlns.report.figures; ``--no-figures`` skips them): the peak
 ratio per problem and accuracy level, one bar per algorithm, and the convergence (best
 value and optima found against evaluations, median and quartiles over seeds), each as
-``<folder>.peak_ratio.png``/``.svg`` and ``<folder>.convergence.png``/``.svg``.
+``<folder>.peak_ratio.png``/``.svg`` and ``<folder>.convergence.png``/``.svg``; where the
+folder holds rows of the paper's Tables 5-6 cells (its hybrids and rivals on CEC 2015), the
+paper's figure kinds too (rlns.report.paper_figures: ``<folder>.fig4_convergence``,
+``.fig5_boxplots``, ``.fig6_boxplots``, ``.fig7_snapshots``, each PNG and SVG).
 
 ``rlns-analyze compact RESULTS_FOLDER`` merges the per-run files of each problem into one
 ``compacted.parquet`` per problem folder, without losing a row (reruns and analysis read
@@ -127,16 +130,19 @@ def _figures(folder: Path, summary) -> list[Path]:
 
     from rlns.report.analysis import CELL, LEVELS, load_runs
     from rlns.report.figures import figure_files
+    from rlns.report.paper_figures import paper_figure_files
     from rlns.run.results import write_atomic
 
-    columns = [*CELL, "seed", "n_global", "found", "evaluations", *(f"cec2013_found_{lv}" for lv in LEVELS), "history_best", "history_found"]
+    columns = [*CELL, "seed", "n_global", "found", "evaluations", *(f"cec2013_found_{lv}" for lv in LEVELS), "history_best", "history_found",
+               "config", "population"]  # fmt: skip
     runs, _ = load_runs(folder, columns)
     labels = summary.set_index(CELL)["label"]
     labels = labels[~labels.index.duplicated()]
     row_labels = runs.set_index(CELL).index.map(labels.to_dict())
     stem = folder.resolve()
     written = []
-    for name, content in figure_files(runs, pd.Series(row_labels, index=runs.index), stem.name).items():
+    files = {**figure_files(runs, pd.Series(row_labels, index=runs.index), stem.name), **paper_figure_files(runs, stem.name)}
+    for name, content in files.items():
         write_atomic(stem.with_name(name), content)
         written.append(stem.with_name(name))
     return written
