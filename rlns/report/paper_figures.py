@@ -77,6 +77,7 @@ def boxplots(runs: pd.DataFrame, cells: dict[tuple[str, str], str]) -> dict[str,
             data = [runs[(runs.problem == problem) & (runs.cfg_hash == cells[(label, problem)])].found.to_numpy(float) for label in labels]
             if not labels:
                 ax.text(0.5, 0.5, "no runs", ha="center", va="center", transform=ax.transAxes, color="grey")
+                ax.set_xticks([])
             else:
                 ax.boxplot([d if len(d) else [np.nan] for d in data], tick_labels=labels)
             ax.set_title("F" + problem.rsplit("f", 1)[1])
