@@ -16,7 +16,10 @@ at all five accuracy levels.
 Beside the tables, figures (rlns.report.figures; ``--no-figures`` skips them): the peak
 ratio per problem and accuracy level, one bar per algorithm, and the convergence (best
 value and optima found against evaluations, median and quartiles over seeds), each as
-``<folder>.peak_ratio.png``/``.svg`` and ``<folder>.convergence.png``/``.svg``.
+``<folder>.peak_ratio.png``/``.svg`` and ``<folder>.convergence.png``/``.svg``; where the
+folder holds rows of the paper's Tables 5-6 cells (its hybrids and rivals on CEC 2015), the
+paper's figure kinds too (rlns.report.paper_figures: ``<folder>.fig4_convergence``,
+``.fig5_boxplots``, ``.fig6_boxplots``, ``.fig7_snapshots``, each PNG and SVG).
 
 ``--export ioh`` also writes the runs in the IOHprofiler format under ``<folder>.ioh/``
 (rlns.report.ioh), for IOHanalyzer.
@@ -134,13 +137,16 @@ def _figures(folder: Path, summary) -> list[Path]:
     """Draw the figures of ``folder``'s runs beside it, each row under its table label."""
     from rlns.report.analysis import CELL, LEVELS, load_runs
     from rlns.report.figures import figure_files
+    from rlns.report.paper_figures import paper_figure_files
     from rlns.run.results import write_atomic
 
-    columns = [*CELL, "seed", "n_global", "found", "evaluations", *(f"cec2013_found_{lv}" for lv in LEVELS), "history_best", "history_found"]
+    columns = [*CELL, "seed", "n_global", "found", "evaluations", *(f"cec2013_found_{lv}" for lv in LEVELS), "history_best", "history_found",
+               "config", "population"]  # fmt: skip
     runs, _ = load_runs(folder, columns)
     stem = folder.resolve()
     written = []
-    for name, content in figure_files(runs, _row_labels(runs, summary), stem.name).items():
+    files = {**figure_files(runs, _row_labels(runs, summary), stem.name), **paper_figure_files(runs, stem.name)}
+    for name, content in files.items():
         write_atomic(stem.with_name(name), content)
         written.append(stem.with_name(name))
     return written
