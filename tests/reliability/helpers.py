@@ -6,6 +6,7 @@ import, the portable restart)."""
 from __future__ import annotations
 
 import os
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -39,9 +40,16 @@ def analyze(folder: Path, *flags: str, **kw) -> subprocess.CompletedProcess:
     return call("rlns.cli.analyze", [folder, *flags], **kw)
 
 
+def hangup_default() -> None:
+    """A child's SIGHUP as a terminal's shell starts it (not inherited as ignored from a
+    parent under ``nohup``, where rlns rightly leaves it ignored)."""
+    signal.signal(signal.SIGHUP, signal.SIG_DFL)
+
+
 def start_rlns_run(results: Path, *overrides: str) -> subprocess.Popen:
     args = _args(results, overrides)
-    return subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    return subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+                            preexec_fn=hangup_default)
 
 
 def run_files(results: Path) -> list[Path]:

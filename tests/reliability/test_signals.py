@@ -14,12 +14,13 @@ import time
 import pytest
 
 from rlns.run.results import check_file
-from tests.reliability.helpers import _args, rlns_run, rows_by_seed, run_files
+from tests.reliability.helpers import _args, hangup_default, rlns_run, rows_by_seed, run_files
 from tests.reliability.test_messages import SLOW, live_processes_in_group
 
 
 def start(args: list[str]) -> subprocess.Popen:
-    return subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    return subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+                            preexec_fn=hangup_default)
 
 
 def catches(pid: int, signum: int) -> bool:
@@ -103,7 +104,7 @@ def test_rlns_ik_stops_on_sigterm_with_one_line():
 def test_rlns_league_stops_on_sigterm_and_resumes(tmp_path, cec2013_data_dir):
     league = [sys.executable, "-m", "rlns.league", "--scale", "quick", "--algorithms", "pso", "--seeds", "2"]
     env_cwd = tmp_path  # the league writes results/ under the working directory
-    proc = subprocess.Popen(league, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True, cwd=env_cwd,
+    proc = subprocess.Popen(league, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True, cwd=env_cwd, preexec_fn=hangup_default,
                             env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)})
     wait_until(lambda: run_files(tmp_path / "results") and catches(proc.pid, signal.SIGTERM), proc, timeout=300)
     os.kill(proc.pid, signal.SIGTERM)
