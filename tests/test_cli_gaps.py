@@ -201,10 +201,26 @@ def test_the_summary_line_never_wraps_in_a_narrow_non_terminal(tmp_path):
 def test_league_help_keeps_its_whole_description():
     out = call("rlns.league.table", ["--help"], cwd=ROOT)
     assert out.returncode == 0
-    from rlns.league import table as league
+    from rlns.league import args
 
-    first_paragraph = " ".join(league.__doc__.replace("``", "").split("\n\n")[0].split())
+    first_paragraph = " ".join(args.__doc__.replace("``", "").split("\n\n")[0].split())
     assert first_paragraph.endswith("(docs/cec2013.md).") and first_paragraph in " ".join(out.stdout.split())
+
+
+@pytest.mark.parametrize("start", [
+    "from importlib.metadata import entry_points\nentry_points(group='console_scripts')['rlns-league'].load()()",
+    "import runpy\nrunpy.run_module('rlns.league', run_name='__main__')",
+])  # fmt: skip
+def test_league_help_imports_neither_pandas_nor_numpy_nor_numba(start):
+    # issue 40, help latency: the installed rlns-league and python -m rlns.league answer --help
+    # before rlns.league.table (was 1.0 s of CPU, numba's import most of it; runners/help_latency.py)
+    code = (
+        f"import sys\nsys.argv = ['rlns-league', '--help']\ntry:\n    {start.replace(chr(10), chr(10) + '    ')}\n"
+        "except SystemExit as e:\n    print('exit', e.code)\n"
+        "print(sorted(m for m in ('pandas', 'numpy', 'numba', 'rlns.league.table') if m in sys.modules))\n"
+    )
+    out = _fresh(code)
+    assert out.stdout.startswith("usage: rlns-league") and out.stdout.split("\n")[-3:-1] == ["exit 0", "[]"], out.stdout + out.stderr
 
 
 def test_the_help_cache_is_named_by_the_files_it_is_made_from(tmp_path):

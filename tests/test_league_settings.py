@@ -8,7 +8,7 @@ import pytest
 from rlns.catalogue import get_algorithm, get_problem
 from rlns.config.validation import Budget, resolve_budget
 from rlns.errors import DataError
-from rlns.league.table import ALGORITHMS
+from rlns.league.args import ALGORITHMS
 from rlns.league.settings import load
 from rlns.optimize import minimize
 

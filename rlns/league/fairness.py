@@ -24,7 +24,6 @@ from rlns.run.code_identity import short
 from rlns.problems.cec2013 import SUITE
 
 OTHER_BUDGET = " (other budget)"  # the mark of an entry run off the protocol's budget
-VERSIONS = ("latest", "all")
 TOP = 10  # entries of the terminal's ranking besides the user's
 
 

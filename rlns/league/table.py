@@ -1,20 +1,6 @@
-"""``rlns-league``: entries on the CEC 2013 niching suite ranked beside the published
-entrants of the competitions and rlns's own league (docs/cec2013.md).
-
-    rlns-league results/mine [more folders ...]      # your runs (any functions) beside everyone
-    rlns-league --results results/mine --reference crowd_de --output league_out
-    rlns-league --shipped                             # rlns's shipped league beside the published
-    rlns-league --scale paper                         # run rlns's league (50 seeds, MaxFEs), then tables
-                                                      # (one campaign: every cell's runs on one pool, rlns.run.campaign)
-    rlns-league --scale quick --algorithms ssa_rlns,cde [--seeds N] [--tables-only]
-    rlns-league export-runs results/cec2013 --output rlns/data/league_runs.csv.gz
-
-Writes ``cec2013.md``, ``cec2013.csv`` (every cell and one mean row per entry),
-``cec2013_tests.csv`` (the run-by-run tests against ``--reference``) and ``cec2013.png``
-(the heatmaps) into ``--output``, by default under the working directory:
-``results/league/`` (folders), ``results/tables/`` (``--shipped``, ``--scale paper``) or
-``results/<scale>_tables/``. Bad input stops before anything is written, with one line
-(exit 2 for arguments, 1 for data).
+"""The league's table (``rlns-league``'s work once its arguments are parsed, by
+:mod:`rlns.league.args`; its usage is there): the entries' cells beside the published and
+rlns's shipped runs, ranked, written as Markdown, CSV and a figure (docs/cec2013.md).
 """
 
 from __future__ import annotations
@@ -29,19 +15,14 @@ from rich.console import Console
 
 from rlns.league import data
 from rlns.league.data import LEVELS, LeagueInputError, cells_from_runs, published_cells
-from rlns.league.fairness import OTHER_BUDGET, VERSIONS, mark_off_budget
+from rlns.league.args import SCALES, parse
+from rlns.league.fairness import OTHER_BUDGET, mark_off_budget
 from rlns.report.platform import describe_platforms, platform_mixes, platform_table
 from rlns.run.interrupts import exit_status, interrupted, stopping_on_signals
 from rlns.run.platform import exec_portable, portable_requested
 from rlns.run.results import write_atomic
 from rlns.problems.cec2013 import FUNCTIONS
 
-ALGORITHMS = [
-    "ssa_rlns", "pso_rlns", "eo_rlns", "ssa", "pso", "eo",
-    "cde", "crowding_de", "clpso", "cnmm", "wsa_ic", "random_search",
-    "hillvallea", "hillvallea_rlns", "ssa_rlns_hv", "rs_cmsa", "rs_cmsa_esii",
-]  # fmt: skip  (rlns's league entries; any algorithm rlns-run knows can be run)
-SCALES = {"paper": [], "quick": ["seeds=2", "budget.evaluations=20000"]}
 KIND_LABEL = {"yours": "**yours**", "rlns": "**rlns**", "published": "published"}
 
 
@@ -322,26 +303,6 @@ def export_runs(argv: list[str]) -> int:
     write_atomic(args.output, data.runs_table_bytes(runs))
     print(f"wrote {args.output}: {data.describe(runs)}")
     return 0
-
-
-def parse(argv: list[str]) -> argparse.Namespace:
-    ap = argparse.ArgumentParser(prog="rlns-league", description=__doc__.replace("``", ""), formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("folders", nargs="*", type=Path, help="results folder(s) with CEC 2013 rows")
-    ap.add_argument("--results", action="append", type=Path, default=[], help="a results folder (repeatable)")
-    ap.add_argument("--reference", default=None, help="the entry the run-by-run tests compare against (default: your first, alphabetically)")
-    ap.add_argument("--output", type=Path, default=None, help="folder for the tables and the figure")
-    ap.add_argument("--shipped", action="store_true", help="no folder: rlns's shipped league beside the published entrants")
-    ap.add_argument("--no-figure", action="store_true", help="skip cec2013.png")
-    ap.add_argument("--scale", choices=list(SCALES), default=None, help="run rlns's own league at this scale (from a checkout)")
-    ap.add_argument("--algorithms", default=",".join(ALGORITHMS), help="with --scale: comma-separated algorithms")
-    ap.add_argument("--seeds", type=int, default=None, help="with --scale: override the scale's number of seeds")
-    ap.add_argument("--workers", type=int, default=2, help="with --scale: worker processes of the league's one pool")
-    ap.add_argument("--tables-only", action="store_true", help="with --scale: tables from the runs already there")
-    ap.add_argument("--other-budgets", action="store_true", help="test run by run also the entries run at another "
-                    "budget than the protocol's MaxFEs (marked '(other budget)'; left out of the tests by default)")  # fmt: skip
-    ap.add_argument("--versions", choices=VERSIONS, default="latest", help="an entry with runs of several versions of its "
-                    "code: rank the latest (default, the others named) or each as its own entry 'name [code digest]'")  # fmt: skip
-    return ap.parse_args(argv)
 
 
 def main(argv: list[str] | None = None) -> int:
