@@ -19,6 +19,7 @@ from hydra import compose, initialize_config_dir
 from rlns.run import executors
 
 from rlns.league import table as league
+from rlns.league.args import ALGORITHMS
 
 from rlns.league import data as league_data
 
@@ -529,7 +530,7 @@ def test_experiment_runs_every_function_at_its_maxfes_with_the_population_rule(c
     assert v.metrics.method == "cec2013" and v.metrics.radius is None and len(v.seeds) == 50
 
 
-@pytest.mark.parametrize("algorithm", league.ALGORITHMS)
+@pytest.mark.parametrize("algorithm", ALGORITHMS)
 def test_every_algorithm_uses_exactly_the_maxfes_of_cec2013_f1(cec2013_data_dir, algorithm):
     v = _validated(f"algorithm={algorithm}", "problem.function=1")
     res = minimize(v.algorithm, v.problem, population=v.budget.population, seed=0, max_evaluations=v.budget.evaluations)
