@@ -17,8 +17,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from rlns import progress
 from rlns.problems.base import Problem
+
+_watcher = None  # called with each batch's evaluations; set by rlns.run.progress.attach (the runner's bar)
+
+
+def watch_evaluations(add) -> None:
+    """Report every batch's evaluations to ``add(n)`` (None: to nobody), in this process."""
+    global _watcher
+    _watcher = add
 
 
 class Objective:
@@ -68,7 +75,8 @@ class Objective:
             self.nonfinite += int(bad.sum())
             f = np.where(bad, np.inf, f)
         self.evaluations += len(X)
-        progress.add(len(X))  # the runner's bar, within the run (rlns.progress)
+        if _watcher is not None:
+            _watcher(len(X))  # the runner's bar, within the run (rlns.run.progress)
         return f
 
 

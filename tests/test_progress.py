@@ -1,4 +1,4 @@
-"""Progress within runs (rlns/progress.py, issue 40 item 5): the evaluations of the runs
+"""Progress within runs (rlns/run/progress.py, issue 40 item 5): the evaluations of the runs
 still going reach the runner, summed over the pool's workers, and without a terminal the
 runner prints them as a line at each interval (30 s; shortened here)."""
 
@@ -10,7 +10,7 @@ import pytest
 from hydra import compose, initialize_config_dir
 
 import rlns.config.validation  # noqa: F401  (registers run_schema, which compose needs)
-from rlns import progress
+from rlns.run import progress
 from rlns.cli.run import CONF_DIR, run
 
 

@@ -26,7 +26,7 @@ from rlns.errors import ConfigError, DataError, DataFallbackWarning
 
 class _Bar:
     """Adapter between run_cell's progress calls and a rich progress bar: the evaluations
-    of the cell's runs, within runs (rlns.progress.Watch), or its runs without an
+    of the cell's runs, within runs (rlns.run.progress.Watch), or its runs without an
     evaluation budget; ``log``: no bar, a line every 30 s instead (no terminal, or
     ``runner.progress=false``)."""
 
@@ -34,7 +34,7 @@ class _Bar:
         self.progress, self.label, self.log, self.task, self.watch = progress, label, log, None, None
 
     def start(self, total: int, done: int, per_run: int | None = None, counted: bool = True) -> None:
-        from rlns.progress import Watch
+        from rlns.run.progress import Watch
 
         if done:  # shown with or without the bar: a rerun says what it did not redo
             self.progress.console.print(f"{escape(self.label)}: reused {done} finished run{'s' if done > 1 else ''} of {total}", soft_wrap=True)
@@ -91,7 +91,7 @@ def run(cfg) -> None:
     label = f"{v.algorithm.name} on {v.problem.name}"
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TimeRemainingColumn())
     try:
-        log = not (v.runner.progress and console.is_terminal)  # then a line every 30 s (rlns.progress)
+        log = not (v.runner.progress and console.is_terminal)  # then a line every 30 s (rlns.run.progress)
         with Progress(*columns, console=console, disable=log) as progress:
             bar = _Bar(progress, label, log)
             try:

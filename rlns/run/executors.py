@@ -31,7 +31,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from multiprocessing import get_context
 from typing import Any
 
-from rlns import progress
+from rlns.run import progress
 from rlns.run import interrupts
 
 Done = Callable[[dict[str, Any]], None]
@@ -101,7 +101,7 @@ def _shared_pool(size: int) -> ProcessPoolExecutor:
 def _worker_init(parent: int, evaluations) -> None:
     """A pool worker's start: the stop signals left to the runner, an end of its own if the
     runner disappears (rlns.run.interrupts), its evaluations counted into the runner's bar
-    (rlns.progress)."""
+    (rlns.run.progress)."""
     interrupts.pool_worker_init(parent)
     progress.attach(evaluations)
 

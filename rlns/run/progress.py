@@ -1,7 +1,7 @@
 """Progress within runs: the evaluations made so far, summed over the workers (issue 40).
 
 Every evaluation of a run's objective (:class:`rlns.objective.Objective`) adds to this
-process's counter (:func:`add`, a no-op until :func:`attach`). The runner and the workers
+process's counter (:func:`add`, which :func:`attach` hands to the objective). The runner and the workers
 of its pool share one counter (:func:`counter`: a ``multiprocessing`` integer given to each
 worker at its start, rlns.run.executors), so the runner reads the evaluations of the runs
 still going. :class:`Watch` polls it every :data:`REFRESH` seconds: on a terminal it moves
@@ -18,6 +18,8 @@ from __future__ import annotations
 import threading
 import time
 from multiprocessing import get_context
+
+from rlns import objective
 
 REFRESH = 0.5  # seconds between two reads of the counter (the bar moves at least once a second)
 LOG_EVERY = 30.0  # seconds between two log lines without a terminal or with runner.progress=false
@@ -39,6 +41,7 @@ def attach(shared) -> None:
     """Count this process's evaluations into ``shared`` (a pool worker, at its start)."""
     global _counter
     _counter = shared
+    objective.watch_evaluations(add)
 
 
 def add(n: int) -> None:
