@@ -70,6 +70,12 @@ def test_bad_workers_are_refused_before_any_evaluation(workers, vectorized, word
     assert err.value.field == "workers" and not calls
 
 
+def test_workers_that_cannot_run_fun_are_an_error_not_a_silent_serial_run():
+    with pytest.raises(ConfigError, match="the workers could not evaluate fun .*pickle") as err:
+        find_optima(lambda x: himmelblau(x), BOX, seed=0, max_evaluations=4000, workers=2)  # a lambda does not pickle
+    assert err.value.field == "workers"
+
+
 def test_x0_is_evaluated_and_polished_with_the_answers():
     start = [3.1, 1.9]  # next to Himmelblau's (3, 2)
     res = find_optima(himmelblau, BOX, x0=start, seed=0, max_evaluations=4000)

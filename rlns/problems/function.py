@@ -107,8 +107,12 @@ class FunctionProblem(Problem):
         if self.map is not None:  # a batch on the workers, values in the order of the points
             try:
                 values = list(self.map(self.fun, [x.copy() for x in X]))
-            except Exception:
-                values = [self._one(x) for x in X]  # in this process: the error names its point
+            except Exception as err:
+                for x in X:  # in this process: an error of fun itself names its point
+                    self._one(x)
+                raise ConfigError("workers", f"the workers could not evaluate fun ({type(err).__name__}: {err}); "
+                                  "processes need a fun and args that pickle (a module-level function, not a "
+                                  "lambda)") from err
             return np.array([self._scalar(v, x) for v, x in zip(values, X)], dtype=float)
         return np.array([self._scalar(self._one(x), x) for x in X], dtype=float).reshape(len(X))
 
